@@ -1,5 +1,7 @@
 #include "silo/ca/automaton.hpp"
 
+#include "silo/ca/tripod_kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,7 +29,11 @@ inline void clear(double* buf, std::int32_t cell) {
 class Sweep {
  public:
   Sweep(const Lattice& lat, const CaParams& par, const CaRunOptions& opt)
-      : lat_(lat), par_(par), opt_(opt), rng_(opt.seed) {
+      : lat_(lat),
+        par_(par),
+        opt_(opt),
+        rng_(opt.seed),
+        kernel_(lat.interior_contacts(), lat.normal_inverse()) {
     const std::size_t n = 3 * static_cast<std::size_t>(lat.max_cells());
     cur_.assign(n, 0.0);
     nxt_.assign(n, 0.0);
@@ -90,7 +96,6 @@ class Sweep {
     const auto& n = lat_.support_normals();
     const Eigen::Matrix3d& Ninv = lat_.normal_inverse();
     const ContactSet& contacts = lat_.interior_contacts();
-    const auto& t = contacts.t;
     for (const Run& run : ph.runs) {
       for (std::int32_t c = run.begin; c < run.end; ++c) {
         const double w = weight_of(k, p, c);
@@ -112,27 +117,20 @@ class Sweep {
           }
         }
         if constexpr (R == Rule::random) {
-          // The first draw of split_random, inlined for the interior tripod:
-          // tau uniform within +-mu, Cramer's rule, accepted if no contact pulls
-          // and none exceeds 3 |F| (|n + tau t|^2 = 1 + tau^2, n and t being
-          // orthonormal). A refused draw goes to split_random in full.
-          Vec3 d[3];
-          for (int j = 0; j < 3; ++j)
-            d[j] = n[j] + rng_.uniform(contacts.tau_lo[j], contacts.tau_hi[j]) * t[j];
-          const Vec3 c12 = d[1].cross(d[2]), c20 = d[2].cross(d[0]), c01 = d[0].cross(d[1]);
-          const double det = d[0].dot(c12);
-          if (det * contacts.orientation > 0.0) {
-            const double inv = 1.0 / det;
-            const double a0 = F.dot(c12) * inv, a1 = F.dot(c20) * inv, a2 = F.dot(c01) * inv;
-            const double cap = 9.0 * F.squaredNorm();
-            if (a0 >= 0.0 && a1 >= 0.0 && a2 >= 0.0 && a0 * a0 * d[0].squaredNorm() <= cap &&
-                a1 * a1 * d[1].squaredNorm() <= cap && a2 * a2 * d[2].squaredNorm() <= cap) {
-              add_to(nxt, t0, a0 * d[0]);
-              add_to(nxt, t0 - 1, a1 * d[1]);
-              add_to(nxt, t2, a2 * d[2]);
-              continue;
-            }
+          Vec3 f[3];
+          if (kernel_.random(F, rng_, par_.random_max_tries, f)) {
+            add_to(nxt, t0, f[0]);
+            add_to(nxt, t0 - 1, f[1]);
+            add_to(nxt, t2, f[2]);
+            continue;
           }
+          ++counters_.random_fallbacks;
+          SplitResult s = split_friction(F, contacts);
+          if (!s.ok) s = infeasible(F, contacts);
+          add_to(nxt, t0, s.f[0]);
+          add_to(nxt, t0 - 1, s.f[1]);
+          add_to(nxt, t2, s.f[2]);
+          continue;
         }
         const SplitResult s = split(F, contacts);
         add_to(nxt, t0, s.f[0]);
@@ -278,6 +276,7 @@ class Sweep {
   const CaParams& par_;
   const CaRunOptions& opt_;
   Rng rng_;
+  TripodKernel kernel_;
   CaCounters counters_;
   std::vector<double> cur_, nxt_;
   std::array<std::vector<std::int32_t>, 3> appear_;

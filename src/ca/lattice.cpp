@@ -120,7 +120,7 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
         const Vec2 pos = ph.position[cell];
         if (opt.wall == WallMode::grains || periodic_) {
           for (int s = 0; s < S; ++s) {
-            b.contacts.add(six_normals_[s], t[s] >= 0 ? opt.mu : opt.mu_w);
+            b.contacts.add(six_normals_[s], opt.mu);
             b.target[s] = t[s] >= 0 ? t[s] : kWall;
             if (t[s] < 0)
               b.wall_normal[s] = section.edges()[section.nearest_wall(pos + r[s]).edge].outward_normal;

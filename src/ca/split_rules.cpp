@@ -1,7 +1,11 @@
 #include "silo/ca/split_rules.hpp"
 
+#include "silo/ca/random_split.hpp"
+#include "silo/ca/tripod_kernel.hpp"
+
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "silo/common/error.hpp"
 
@@ -26,13 +30,6 @@ bool solve3(const Vec3& d0, const Vec3& d1, const Vec3& d2, const Vec3& F, doubl
 // load that lies exactly on a cone face is a feasible solution, not tension.
 constexpr double negative_tolerance = 1e-13;
 
-// A split in which one contact carries more than this multiple of the load
-// comes from a nearly singular set of directions (e.g. a smooth-wall normal
-// almost in the plane of the two remaining supports). Such splits are exact
-// but amplify loads layer after layer, so they are not accepted; a load on
-// the FCC tripod never needs more than |F| on one contact.
-constexpr double max_amplification = 3.0;
-
 }  // namespace
 
 void ContactSet::add(const Vec3& normal, double friction) {
@@ -56,7 +53,27 @@ void ContactSet::add(const Vec3& normal, double friction) {
       pair_cross[4 * j + 2] = n[k].cross(t[l]);
       pair_cross[4 * j + 3] = t[k].cross(t[l]);
     }
+    for (int m = 0; m < 4; ++m) {
+      det_coef[m] = n[0].dot(pair_cross[m]);
+      det_coef[4 + m] = t[0].dot(pair_cross[m]);
+    }
     orientation = n[0].dot(n[1].cross(n[2])) > 0.0 ? 1.0 : -1.0;
+  }
+}
+
+TripodKernel::TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse) : n_inverse_(n_inverse) {
+  if (c.count != 3) throw std::logic_error("TripodKernel: three contacts expected");
+  mu_ = c.tau_hi[0];
+  const Vec3 m0 = n_inverse * c.t[0];
+  g_ = m0.y();
+  h_ = m0.x() - g_;
+  for (int j = 0; j < 3; ++j) {
+    n_[j] = c.n[j];
+    t_[j] = c.t[j];
+    Vec3 expected = Vec3::Constant(g_);
+    expected[j] += h_;
+    if (!((n_inverse * c.t[j] - expected).norm() <= 1e-12) || c.tau_lo[j] != -mu_ || c.tau_hi[j] != mu_)
+      throw std::logic_error("TripodKernel: the tripod is not symmetric");
   }
 }
 
@@ -215,22 +232,6 @@ SplitResult split_friction(const Vec3& F, const ContactSet& c) {
   return best;
 }
 
-namespace {
-
-// Interval [lo, hi] of x with c0 + c1 x >= 0, intersected with [lo, hi].
-bool clip_linear(double c0, double c1, double& lo, double& hi) {
-  if (c1 > 0.0) {
-    lo = std::max(lo, -c0 / c1);
-  } else if (c1 < 0.0) {
-    hi = std::min(hi, -c0 / c1);
-  } else if (c0 < 0.0) {
-    return false;
-  }
-  return lo <= hi;
-}
-
-}  // namespace
-
 SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_tries, bool& fell_back) {
   fell_back = false;
   SplitResult r;
@@ -254,73 +255,11 @@ SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_t
     fell_back = true;
     return split_friction(F, c);
   }
-  const double tol = -negative_tolerance * F.norm();
-  const double limit2 = max_amplification * max_amplification * F.squaredNorm();
-  {
-    // DESIGN's rule as it stands: draw every tau uniformly within its limit,
-    // solve, accept if admissible. For a load well inside the supports' cone
-    // (the common case) the first draw is accepted.
-    Vec3 d[3];
-    for (int j = 0; j < 3; ++j) d[j] = c.n[j] + rng.uniform(c.tau_lo[j], c.tau_hi[j]) * c.t[j];
-    double a[3];
-    if (solve3(d[0], d[1], d[2], F, a) && a[0] >= tol && a[1] >= tol && a[2] >= tol) {
-      bool small = true;
-      for (int j = 0; j < 3; ++j) {
-        r.f[j] = a[j] * d[j];
-        small = small && r.f[j].squaredNorm() <= limit2;
-      }
-      if (small) {
-        r.ok = true;
-        return r;
-      }
-    }
-  }
-  // a_j (n_j + tau_j t_j) sums to F with a_j = E_j / det, where E_j =
-  // F . (d_k x d_l) for (j, k, l) cyclic is bilinear in (tau_k, tau_l):
-  //   E_j = P_j + Q_j tau_k + R_j tau_l + S_j tau_k tau_l.
-  // Drawing tau of a random first contact, then of the next, then of the
-  // last, each uniformly within its limits and the interval that keeps the
-  // constraints already fixed feasible, samples exact no-tension splits
-  // without rejection in almost every case.
-  double P[3], Q[3], R[3], S[3];
-  for (int j = 0; j < 3; ++j) {
-    P[j] = F.dot(c.pair_cross[4 * j]);
-    Q[j] = F.dot(c.pair_cross[4 * j + 1]);
-    R[j] = F.dot(c.pair_cross[4 * j + 2]);
-    S[j] = F.dot(c.pair_cross[4 * j + 3]);
-  }
-  const double sigma = c.orientation;
-  // Accepts tau if the solved magnitudes are admissible; fills r.
-  auto finish = [&](const double tau[3]) {
-    Vec3 d[3];
-    for (int j = 0; j < 3; ++j) d[j] = c.n[j] + tau[j] * c.t[j];
-    const double det = d[0].dot(d[1].cross(d[2]));
-    if (!(det * sigma > 0.0)) return false;
-    const double inv = 1.0 / det;
-    for (int j = 0; j < 3; ++j) {
-      const int k = (j + 1) % 3, l = (j + 2) % 3;
-      const double a = (P[j] + Q[j] * tau[k] + R[j] * tau[l] + S[j] * tau[k] * tau[l]) * inv;
-      r.f[j] = a * d[j];
-      if (a < tol || r.f[j].squaredNorm() > limit2) return false;
-    }
+  Vec3 f[3];
+  if (random_tripod_draws(F, c, rng, max_tries, f)) {
+    std::copy(f, f + 3, r.f.begin());
     r.ok = true;
-    return true;
-  };
-  for (int attempt = 0; attempt < max_tries; ++attempt) {
-    const int p = static_cast<int>(((rng.next() >> 32) * 3) >> 32), q = (p + 1) % 3, s3 = (p + 2) % 3;
-    double tau[3];
-    tau[p] = rng.uniform(c.tau_lo[p], c.tau_hi[p]);
-    // constraint j = s3 couples (k, l) = (p, q): linear in tau_q
-    double lo = c.tau_lo[q], hi = c.tau_hi[q];
-    if (!clip_linear(sigma * (P[s3] + Q[s3] * tau[p]), sigma * (R[s3] + S[s3] * tau[p]), lo, hi)) continue;
-    tau[q] = rng.uniform(lo, hi);
-    // constraints j = p, (k, l) = (q, s3), and j = q, (k, l) = (s3, p): linear in tau_s3
-    lo = c.tau_lo[s3];
-    hi = c.tau_hi[s3];
-    if (!clip_linear(sigma * (P[p] + Q[p] * tau[q]), sigma * (R[p] + S[p] * tau[q]), lo, hi)) continue;
-    if (!clip_linear(sigma * (P[q] + R[q] * tau[p]), sigma * (Q[q] + S[q] * tau[p]), lo, hi)) continue;
-    tau[s3] = rng.uniform(lo, hi);
-    if (finish(tau)) return r;
+    return r;
   }
   fell_back = true;
   return split_friction(F, c);

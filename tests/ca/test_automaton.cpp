@@ -90,15 +90,19 @@ TEST(Automaton, GlobalBalanceForEveryRuleAndWall) {
   }
 }
 
-// With mu_w = mu a rough wall is grains like any other: no load ever leaves
-// the friction cones, so no limit is relaxed.
-TEST(Automaton, RoughWallWithGrainFrictionNeedsNoRelaxation) {
+// A rough wall is grains like any other (its contacts have the solid's
+// friction), so every load stays in the cone of the three friction fans: the
+// forces a grain receives lie in fans of the same three directions as its own
+// supports, and that cone is closed under addition. No limit is ever relaxed,
+// even with mu_w < mu and deep below the surface.
+TEST(Automaton, RoughWallLoadsStayInsideTheFrictionCones) {
   LatticeOptions o = options(0.005);
-  o.mu_w = mu30;
+  o.mu_w = 0.2;  // not used by a rough wall
   const Lattice lat(geometry::make_circle(0.2, 48), o);
-  for (Rule rule : {Rule::normal, Rule::friction}) {
-    const CaResult r = run_ca(lat, params(rule, 120), CaRunOptions{});
+  for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+    const CaResult r = run_ca(lat, params(rule, 600), CaRunOptions{});
     EXPECT_EQ(r.counters.relaxed, 0) << to_string(rule);
+    EXPECT_EQ(r.counters.infeasible, 0) << to_string(rule);
   }
 }
 

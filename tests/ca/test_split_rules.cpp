@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "silo/ca/random_split.hpp"
 #include "silo/ca/split_rules.hpp"
+#include "silo/ca/tripod_kernel.hpp"
 
 using namespace silo;
 using namespace silo::ca;
@@ -113,6 +115,38 @@ TEST(SplitRules, EveryRuleIsExactAndAdmissibleOnRandomLoads) {
   }
   // Tilts up to 0.8 lie well inside the cone: the sampler should almost never fail.
   EXPECT_LT(random_fallbacks, 200);
+}
+
+// The interior kernel and the generic sampler are one algorithm in two
+// algebras: from the same random bits they must give the same split, up to
+// the round-off of the interval ends (1e-9 of the load), and the kernel's
+// splits are exact and admissible. Loads up to the edge of the admissible
+// cone (tilts beyond the frictionless one) are included.
+TEST(SplitRules, InteriorKernelMatchesTheGenericSampler) {
+  const ContactSet c = tripod(mu30);
+  Eigen::Matrix3d N;
+  for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
+  const TripodKernel kernel(c, N.inverse());
+  Rng load_rng(11);
+  int accepted = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double az = load_rng.uniform(0, 2 * pi), tilt = load_rng.uniform(0, 1.6);
+    const Vec3 F(tilt * std::cos(az), tilt * std::sin(az), -1.0);
+    Rng a(i), b(i);
+    Vec3 fk[3], fg[3];
+    const bool ok_k = kernel.random(F, a, 4, fk), ok_g = random_tripod_draws(F, c, b, 4, fg);
+    ASSERT_EQ(ok_k, ok_g) << "load " << i;
+    if (!ok_k) continue;
+    ++accepted;
+    SplitResult s;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LT((fk[j] - fg[j]).norm(), 1e-9 * F.norm()) << "load " << i << " contact " << j;
+      s.f[j] = fk[j];
+    }
+    s.ok = true;
+    expect_valid(F, c, s, "kernel");
+  }
+  EXPECT_GT(accepted, 15000);  // tilts beyond ~1.4 leave the cone of phi = 30 deg
 }
 
 TEST(SplitRules, RandomRuleIsReproducibleFromTheSeed) {

@@ -41,8 +41,12 @@ struct ContactSet {
   void add_wall(const Vec3& normal, double friction);
   // For three contacts, cached cross products of the pairs (k, l) =
   // (j+1, j+2): n_k x n_l, t_k x n_l, n_k x t_l, t_k x t_l at [4 j .. 4 j + 3],
-  // and the orientation sign of (n_0, n_1, n_2). Filled by add().
+  // the orientation sign of (n_0, n_1, n_2), and the coefficients of
+  // det(d_0, d_1, d_2), d_j = n_j + tau_j t_j, a trilinear polynomial in tau:
+  // n_0 . pair_cross[0..3] at det_coef[0..3], t_0 . pair_cross[0..3] at
+  // det_coef[4..7]. Filled by add().
   std::array<Vec3, 12> pair_cross;
+  std::array<double, 8> det_coef{};
   double orientation = 1.0;
 };
 
@@ -83,16 +87,26 @@ SplitResult split_friction(const Vec3& F, const ContactSet& c);
 // counts these sites.
 SplitResult split_relaxed(const Vec3& F, const ContactSet& c, double& factor);
 
-// `random`: the mobilised friction tau_j of each contact drawn uniformly
+// A split that puts more than this multiple of the load on one contact comes
+// from a nearly singular set of directions (e.g. a smooth-wall normal almost
+// in the plane of the two remaining supports). It is exact but amplifies loads
+// layer after layer, so `normal` and `random` do not accept it; a load on the
+// FCC tripod never needs more than |F| on one contact.
+inline constexpr double max_amplification = 3.0;
+
+// `random`: a random exact split (random_split.hpp has the samplers). First
+// DESIGN's plain draw: the mobilised friction tau_j of each contact uniformly
 // inside its limit [tau_lo_j, tau_hi_j], the magnitudes a_j solved exactly,
-// accepted if no contact pulls (and none carries more than 3 |F|). If that
-// first draw is refused, the contacts are drawn again in a random order, each
-// within the interval that keeps the no-tension conditions already fixed
-// satisfiable (they are bilinear in pairs of tau), at most `max_tries`
-// (default 16) times, then the `friction` rule is used (`fell_back`).
-// Randomness only ever chooses among exact solutions. With six supports:
-// random tau_j and random weights w_j in (0, 1], then the weighted
-// least-squares split a = W D^T (D W D^T)^-1 F among the exact solutions.
+// accepted if no contact pulls and none carries more than max_amplification
+// |F|. Loads tilted toward the edge of the admissible cone refuse most plain
+// draws (a tenth of the sites need more than ten), so a refused draw is
+// followed by sequential draws: the contacts in a random order, each tau
+// uniform within the interval that keeps the no-tension conditions already
+// fixed satisfiable (they are bilinear in pairs of tau), at most `max_tries`
+// times, then the `friction` rule (`fell_back`). Randomness only ever chooses
+// among exact solutions. With six supports: random tau_j and random weights
+// w_j in (0, 1], then the weighted least-squares split a = W D^T (D W D^T)^-1 F
+// among the exact solutions.
 SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_tries, bool& fell_back);
 
 // `qmodel` (Coppersmith et al. 1996): scalar; the vertical load W >= 0 is split
