@@ -67,7 +67,6 @@ int run_dem(const CommonOptions& opts) {
   dem::Engine& engine = built.engine;
   const std::size_t n = engine.grains().size();
   const double area = c.silo.section.area_m2();
-  const double perimeter = c.silo.section.perimeter_m();
 
   EnergyLog energy(engine.energies());
   const auto t_run = Clock::now();
@@ -85,7 +84,7 @@ int run_dem(const CommonOptions& opts) {
   const double cpu_s = double(std::clock() - cpu_run) / CLOCKS_PER_SEC;  // all threads
   if (!opts.quiet) std::fprintf(stderr, "\n");
 
-  LayerProfile profile = dem::band_profile(r.sums, r.layout, area, perimeter);
+  LayerProfile profile = dem::band_profile(r.sums, r.layout);
   const auto ref = io::make_reference_setup(c, r.layout.packing_bulk);
   io::add_reference_columns(profile, ref);
   std::vector<double> z, ph;

@@ -65,9 +65,6 @@ Particles lattice_grains(const geometry::SiloSection& section, double height_m, 
 SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
                             const DemParams& p) {
   validate(p);
-  if (silo.has_hopper())
-    throw InputError("silo.hopper_height = " + std::to_string(silo.hopper_height_m) +
-                     ": the DEM has no hopper walls yet (use a flat floor)");
   const double r = 0.5 * d_m;
   const double m = rho_kg_m3 * pi * d_m * d_m * d_m / 6.0;
   PairConstants grain, wall;
@@ -81,11 +78,11 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   s.law = make_contact_law(p.contact, p.law, grain, wall);
   const double t_c = contact_time_s(s.law, p.law);
   s.dt_s = resolve_time_step(p, t_c);
-  s.walls = make_walls(silo.section, silo.height_m);
+  s.walls = make_walls(silo);
   s.skin_m = p.skin_m.value_or(0.5 * d_m);
   s.damping_1_s = p.damping_1_s;
   const Vec2 lo = silo.section.bbox_min(), hi = silo.section.bbox_max();
-  s.domain_min = Vec3(lo.x() - d_m, lo.y() - d_m, -d_m);
+  s.domain_min = Vec3(lo.x() - d_m, lo.y() - d_m, s.walls.floor_z_m - d_m);
   s.domain_max = Vec3(hi.x() + d_m, hi.y() + d_m, silo.height_m + 2 * d_m);
   const double dt = s.dt_s;
   Particles grains = lattice_grains(silo.section, silo.height_m, d_m, rho_kg_m3, p);
@@ -120,7 +117,8 @@ FillResult run_filling(Engine& e, const DemParams& p, double d_m, double area_m2
     }
   }
   res.stop_time_s = e.time_s();
-  res.layout = make_bands(e.grains(), area_m2, p.band_height_m.value_or(2.0 * d_m));
+  res.layout =
+      make_bands(e.grains(), band_geometry(area_m2, e.setup().walls), p.band_height_m.value_or(2.0 * d_m));
   const auto window =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p.average_time_s / dt)));
   const auto sample_every = static_cast<std::uint64_t>(p.sample_every);

@@ -10,9 +10,52 @@ double sphere_volume(double r) { return 4.0 / 3.0 * pi * r * r * r; }
 
 }  // namespace
 
+double BandGeometry::scale_at(double z_m) const {
+  if (z_m >= 0.0 || hopper_height_m <= 0.0) return 1.0;
+  const double t = std::clamp(-z_m / hopper_height_m, 0.0, 1.0);
+  return 1.0 - (1.0 - bottom_scale) * t;
+}
+
+double BandGeometry::volume_below(double z_m) const {
+  // frustum of the scale s(z), linear in z: integral of A s^2 dz
+  const auto frustum = [&](double za, double zb) {
+    const double sa = scale_at(za), sb = scale_at(zb);
+    return area_m2 * (zb - za) * (sa * sa + sa * sb + sb * sb) / 3.0;
+  };
+  const double z_floor = -hopper_height_m;
+  if (z_m <= z_floor) return 0.0;
+  if (z_m <= 0.0) return frustum(z_floor, z_m);
+  return frustum(z_floor, 0.0) + area_m2 * z_m;
+}
+
+double BandGeometry::wall_area_between(double z0_m, double z1_m) const {
+  double a = 0.0;
+  const double top = std::max(z0_m, 0.0);
+  if (z1_m > top) a += perimeter_m * (z1_m - top);
+  const double lo = std::max(z0_m, -hopper_height_m), hi = std::min(z1_m, 0.0);
+  if (hi > lo) a += hopper_slant_perimeter_m * (hi - lo) * 0.5 * (scale_at(lo) + scale_at(hi));
+  return a;
+}
+
+BandGeometry band_geometry(double area_m2, const Walls& walls) {
+  BandGeometry g;
+  g.area_m2 = area_m2;
+  for (const SideFacet& f : walls.sides) g.perimeter_m += f.length_m;
+  if (walls.hopper.empty()) return g;
+  g.hopper_height_m = -walls.floor_z_m;
+  const HopperFacet& h0 = walls.hopper.front();
+  g.bottom_scale = (h0.bottom[1] - h0.bottom[0]).norm() / (h0.top[1] - h0.top[0]).norm();
+  for (const HopperFacet& h : walls.hopper) {
+    const double top_len = (h.top[1] - h.top[0]).norm();
+    const double nz = h.inward_normal.z();
+    g.hopper_slant_perimeter_m += top_len / std::sqrt(1.0 - nz * nz);
+  }
+  return g;
+}
+
 double BandLayout::height_of(int k) const {
   if (k < bands - 1) return band_m;
-  return surface_z_m - band_m * (bands - 1);
+  return surface_z_m - floor_z_m - band_m * (bands - 1);
 }
 
 double BandLayout::depth_of(int k) const { return band_m * k + 0.5 * height_of(k); }
@@ -23,23 +66,42 @@ int BandLayout::band_of(double z_m) const {
   return std::min(static_cast<int>(k), bands - 1);
 }
 
-BandLayout make_bands(const Particles& p, double area_m2, double band_m) {
+BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m) {
   BandLayout b;
   b.band_m = band_m;
-  double top = 0.0, solid = 0.0;
+  b.floor_z_m = -g.hopper_height_m;
+  double top = b.floor_z_m, solid = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     top = std::max(top, p.pos[i].z() + p.radius[i]);
     solid += sphere_volume(p.radius[i]);
   }
+  // The bulk slab: 0.2 .. 0.8 of the fill height above the floor.
+  const double z_lo = b.floor_z_m + 0.2 * (top - b.floor_z_m), z_hi = b.floor_z_m + 0.8 * (top - b.floor_z_m);
   double slab = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.pos[i].z() >= 0.2 * top && p.pos[i].z() < 0.8 * top) slab += sphere_volume(p.radius[i]);
-  b.packing_bulk = top > 0.0 ? slab / (area_m2 * 0.6 * top) : 0.0;
+    if (p.pos[i].z() >= z_lo && p.pos[i].z() < z_hi) slab += sphere_volume(p.radius[i]);
+  const double slab_m3 = g.volume_below(z_hi) - g.volume_below(z_lo);
+  b.packing_bulk = slab_m3 > 0.0 ? slab / slab_m3 : 0.0;
   // A bed thinner than a few grains has no bulk slab: fall back to the top.
-  b.surface_z_m = b.packing_bulk > 0.05 ? std::min(top, solid / (area_m2 * b.packing_bulk)) : top;
+  // Otherwise the level at which the silo's volume below holds V_solid / phi.
+  b.surface_z_m = top;
+  if (b.packing_bulk > 0.05) {
+    const double v = solid / b.packing_bulk;
+    double lo = b.floor_z_m, hi = top;
+    for (int it = 0; it < 200 && hi - lo > 1e-12 * (1.0 + std::abs(hi)); ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (g.volume_below(mid) < v ? lo : hi) = mid;
+    }
+    b.surface_z_m = std::min(top, 0.5 * (lo + hi));
+  }
   // Whole bands from the surface down; the remainder (< h) joins the last band,
   // so no band is thinner than h (a sliver at the floor would hold no centres).
-  b.bands = std::max(1, static_cast<int>(std::floor(b.surface_z_m / band_m + 1e-9)));
+  b.bands = std::max(1, static_cast<int>(std::floor((b.surface_z_m - b.floor_z_m) / band_m + 1e-9)));
+  for (int k = 0; k < b.bands; ++k) {
+    const double z1 = b.surface_z_m - band_m * k, z0 = z1 - b.height_of(k);
+    b.volume_m3.push_back(g.volume_below(z1) - g.volume_below(z0));
+    b.wall_area_m2.push_back(g.wall_area_between(z0, z1));
+  }
   return b;
 }
 
@@ -70,11 +132,15 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
         s.floor_N += f.z();
         continue;
       }
-      const Vec2& n = walls.sides[facet].outward_normal;
-      const double normal = -(f.x() * n.x() + f.y() * n.y());  // force on the wall, outward
+      const Vec3 n = walls.outward_normal(facet);
+      const double normal = -f.dot(n);  // force on the wall, outward
+      // the frictional traction: vertical on a side wall, down the slope on a hopper facet
+      Vec3 down = Vec3(0, 0, -1) - n.z() * n;
+      down /= down.norm();
+      const double traction = -(f + normal * n).dot(down);
       const auto kw = static_cast<std::size_t>(layout.band_of(l.wall_point[e].z()));
       s.wall_normal_N[kw] += normal;
-      s.wall_vertical_N[kw] += f.z();
+      s.wall_vertical_N[kw] += traction;
       s.wall_normal_N_total += normal;
       s.wall_vertical_N_total += f.z();
     }
@@ -83,20 +149,19 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
   ++s.samples;
 }
 
-LayerProfile band_profile(const BandSums& s, const BandLayout& layout, double area_m2, double perimeter_m) {
+LayerProfile band_profile(const BandSums& s, const BandLayout& layout) {
   LayerProfile out;
   const double ns = std::max(1, s.samples);
   std::vector<double> sigma_h, k_stress, k_wall, packing;
   for (int k = 0; k < layout.bands; ++k) {
     const auto u = static_cast<std::size_t>(k);
-    const double h = layout.height_of(k);
-    const double vol = area_m2 * h;
+    const double vol = layout.volume_m3[u], wall = layout.wall_area_m2[u];
     LayerRow r;
     r.layer = k;
     r.z_m = layout.depth_of(k);
     r.p_v_Pa = s.s_zz[u] / (ns * vol);
-    r.p_h_Pa = s.wall_normal_N[u] / (ns * perimeter_m * h);
-    r.p_w_Pa = s.wall_vertical_N[u] / (ns * perimeter_m * h);
+    r.p_h_Pa = wall > 0.0 ? s.wall_normal_N[u] / (ns * wall) : 0.0;
+    r.p_w_Pa = wall > 0.0 ? s.wall_vertical_N[u] / (ns * wall) : 0.0;
     out.rows.push_back(r);
     sigma_h.push_back(0.5 * (s.s_xx[u] + s.s_yy[u]) / (ns * vol));
     k_stress.push_back(r.p_v_Pa > 0 ? sigma_h.back() / r.p_v_Pa : 0.0);

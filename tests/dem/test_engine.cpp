@@ -121,6 +121,60 @@ TEST(Walls, FaceEdgeAndCornerContacts) {
   EXPECT_NEAR((h[0].point - Vec3(1, 1, 3.0)).norm(), 0, 1e-15);
 }
 
+// A 2 x 2 square (centred at the origin) over a hopper 1 high down to an
+// outlet of 0.5: facets from the edge at z = 0 to the edge scaled by 0.25 at
+// z = -1. Every facet's inward normal has a positive z part and points into
+// the section; a grain in front of a face touches it at the foot of the
+// perpendicular, exactly; at the transition and on the floor edge (convex
+// folds) only the faces count.
+TEST(Walls, HopperFacetsFacesAndShadowedFolds) {
+  geometry::SiloGeometry g{geometry::make_square(2.0), 3.0};
+  g.hopper_height_m = 1.0;
+  g.hopper_outlet_m = 0.5;
+  g.outlet.centre = g.section.centroid();
+  const Walls w = make_walls(g);
+  ASSERT_EQ(w.hopper.size(), 4u);
+  EXPECT_DOUBLE_EQ(w.floor_z_m, -1.0);
+  // slope: the wall moves in by 0.75 over a height of 1
+  for (const auto& h : w.hopper) {
+    // (the outlet scale is outlet / d_c, d_c from the inscribed-circle search: 1e-11)
+    EXPECT_NEAR(h.inward_normal.z(), 0.75 / std::hypot(0.75, 1.0), 1e-9);
+    const Vec3 mid = 0.25 * (h.bottom[0] + h.bottom[1] + h.top[0] + h.top[1]);
+    EXPECT_LT(Vec2(mid.x() + h.inward_normal.x(), mid.y() + h.inward_normal.y()).norm(),
+              Vec2(mid.x(), mid.y()).norm());
+  }
+  auto touching = [&](const Vec3& c, double r) {
+    std::vector<std::pair<std::size_t, WallPoint3>> hits;
+    for (std::size_t f = 0; f < w.facet_count(); ++f) {
+      const WallPoint3 p = w.nearest(f, c);
+      if (p.counted && p.distance_m < r) hits.push_back({f, p});
+    }
+    return hits;
+  };
+  // In front of the facet under the edge y = -1 (half-way down the hopper,
+  // where the wall is at y = -0.625): distance along the normal.
+  const Vec3 c(0.0, -0.5, -0.5);
+  auto h = touching(c, 0.2);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_TRUE(w.is_hopper(h[0].first));
+  const double expected = 0.125 * 1.0 / std::hypot(0.75, 1.0);  // 0.125 horizontally from the slope
+  EXPECT_NEAR(h[0].second.distance_m, expected, 1e-9);
+  EXPECT_NEAR((c - h[0].second.point).cross(w.outward_normal(h[0].first)).norm(), 0.0, 1e-12);
+  // At the transition below the wall x = 1: the vertical face and the hopper
+  // face, not the fold between them.
+  h = touching(Vec3(0.9, 0.0, 0.02), 0.2);
+  ASSERT_EQ(h.size(), 2u);
+  // On the floor next to the outlet edge: the floor and the hopper face.
+  h = touching(Vec3(0.0, -0.25, -0.9), 0.2);
+  ASSERT_EQ(h.size(), 2u);
+  bool floor = false;
+  for (const auto& [f, p] : h) floor = floor || w.is_floor(f);
+  EXPECT_TRUE(floor);
+  // A point behind a hopper face (outside the silo) does not touch it.
+  h = touching(Vec3(0.0, -0.75, -0.5), 0.2);
+  for (const auto& [f, p] : h) EXPECT_FALSE(w.is_hopper(f));
+}
+
 DemParams column_params(std::uint64_t grains) {
   DemParams p;
   p.grains = grains;
@@ -145,6 +199,35 @@ TEST(Filling, SettledColumnCarriesItsWeight) {
   const double carried = r.sums.floor_N + r.sums.wall_vertical_N_total;
   EXPECT_EQ(r.stop, StopReason::settled);
   EXPECT_NEAR(carried / r.sums.weight_N, 1.0, 0.01);
+}
+
+// The same balance with a hopper: 60 grains rained from the lattice into a
+// 4 d square over a 2 d deep hopper to a 2 d outlet. The hopper facets carry
+// part of the weight through their normal force; floor + walls still carry
+// it all (1 %, as above), and no grain ends outside the walls.
+TEST(Filling, SettledHopperCarriesItsWeight) {
+  const double d = 2 * kRadius;
+  geometry::SiloGeometry g{geometry::make_square(4 * d), 0.05};
+  g.hopper_height_m = 2 * d;
+  g.hopper_outlet_m = 2 * d;
+  g.outlet.centre = g.section.centroid();
+  const DemParams p = column_params(60);
+  SiloEngine se = make_silo_engine(g, d, kDensity, p);
+  const FillResult r = run_filling(se.engine, p, d, g.section.area_m2(), [](const Progress&) {});
+  EXPECT_EQ(r.stop, StopReason::settled);
+  const double carried = r.sums.floor_N + r.sums.wall_vertical_N_total;
+  EXPECT_NEAR(carried / r.sums.weight_N, 1.0, 0.01);
+  EXPECT_LT(r.sums.floor_N / r.sums.weight_N, 0.9);  // the hopper takes a share
+  const auto& gr = se.engine.grains();
+  for (std::size_t i = 0; i < gr.size(); ++i) {
+    EXPECT_GT(gr.pos[i].z(), -2 * d);
+    for (std::size_t f = 0; f < se.engine.setup().walls.facet_count(); ++f) {
+      if (se.engine.setup().walls.is_floor(f)) continue;
+      const WallPoint3 wp = se.engine.setup().walls.nearest(f, gr.pos[i]);
+      // inside: the centre is on the inner side of every facet's plane
+      EXPECT_LT((gr.pos[i] - wp.point).dot(se.engine.setup().walls.outward_normal(f)), 1e-9);
+    }
+  }
 }
 
 std::vector<double> state_bytes(const Engine& e) {

@@ -20,6 +20,12 @@
 //    rest) -> p_v = sigma_zz, sigma_h = (sigma_xx + sigma_yy)/2, K = sigma_h/sigma_v;
 //  * packing = volume of the grains with centre in the band / (A h_k).
 // Totals: floor load and wall vertical load (N), against the weight.
+//
+// With a hopper (below z = 0) the bands continue down to its floor, each with
+// the volume and wall area of the frustum it cuts; in those bands p_h is the
+// pressure normal to the hopper wall (EN 1991-4's p_n) and p_w the frictional
+// traction down the slope (p_t), and V_solid / phi_bulk first fills the
+// hopper's volume.
 
 #include <vector>
 
@@ -28,19 +34,36 @@
 
 namespace silo::dem {
 
+// The silo as the bands see it: the prismatic part over the section, and the
+// hopper below z = 0 (its section scaled linearly from 1 at z = 0 to
+// bottom_scale at z = -hopper_height).
+struct BandGeometry {
+  double area_m2 = 0.0, perimeter_m = 0.0;
+  double hopper_height_m = 0.0;
+  double bottom_scale = 1.0;
+  double hopper_slant_perimeter_m = 0.0;  // sum over hopper facets of top length / sin(slope)
+  double scale_at(double z_m) const;      // section scale at height z
+  double volume_below(double z_m) const;  // silo volume between the floor and z, m^3
+  double wall_area_between(double z0_m, double z1_m) const;  // side + hopper wall area, m^2
+};
+// From the section area and the walls (their sides and hopper facets).
+BandGeometry band_geometry(double area_m2, const Walls& walls);
+
 struct BandLayout {
-  double surface_z_m = 0.0;  // H_fill above the floor
+  double surface_z_m = 0.0;  // H_fill (z of the equivalent level surface)
+  double floor_z_m = 0.0;    // the floor: 0, or -hopper height
   double band_m = 0.0;       // nominal band height h
   int bands = 0;
-  double packing_bulk = 0.0;  // phi_bulk of the surface estimate
+  double packing_bulk = 0.0;                    // phi_bulk of the surface estimate
+  std::vector<double> volume_m3, wall_area_m2;  // per band
 
   double height_of(int k) const;  // h_k, m
   double depth_of(int k) const;   // depth of band k's centre below the surface, m
-  int band_of(double z_m) const;  // band of a height above the floor (clamped)
+  int band_of(double z_m) const;  // band of a height (clamped)
 };
 
 // Surface and bands from the current grains (see the header comment).
-BandLayout make_bands(const Particles& p, double area_m2, double band_m);
+BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m);
 
 struct BandSums {
   std::vector<double> wall_normal_N, wall_vertical_N, solid_m3, s_xx, s_yy, s_zz;
@@ -56,6 +79,6 @@ void add_sample(BandSums& sums, const Engine& engine, const BandLayout& layout);
 
 // Averages of the samples as a profile: the standard columns plus
 // sigma_h_Pa, K_stress (sigma_h/sigma_v), K_wall (p_h/p_v), packing, grains.
-LayerProfile band_profile(const BandSums& sums, const BandLayout& layout, double area_m2, double perimeter_m);
+LayerProfile band_profile(const BandSums& sums, const BandLayout& layout);
 
 }  // namespace silo::dem

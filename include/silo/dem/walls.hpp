@@ -10,14 +10,23 @@
 //    neighbouring face is always nearer, so the clamped point is shadowed;
 //  * bottom edge (z = 0): shadowed by the floor, never counted;
 //  * top edge and top corners (z = H, the rim): counted (a grain above the rim).
-// The floor is the plane z = 0 under the whole section: grains cannot leave
-// the section sideways, so no containment test is needed. Hoppers and open
-// outlets are not modelled yet (the reader refuses them).
+// The floor is the plane z = z_floor under the whole section: grains cannot
+// leave the section sideways, so no containment test is needed; the outlet
+// is closed (filling and settling; discharge is not modelled).
+//
+// A hopper (SiloGeometry::has_hopper) adds one inclined planar facet per
+// section edge below the transition z = 0: the edge at z = 0 joined to the
+// same edge of the section scaled about the outlet centre to the outlet size
+// at z = -hopper_height, where the floor (the closed outlet) then lies. Its
+// face always counts; its inclined side edges count where the section is
+// reflex (owned by the facet starting there); its top edge (the transition,
+// a convex fold seen from inside) and bottom edge (on the floor) never do.
 
 #include <cstddef>
 #include <vector>
 
 #include "silo/common/vec.hpp"
+#include "silo/geometry/silo_geometry.hpp"
 #include "silo/geometry/silo_section.hpp"
 
 namespace silo::dem {
@@ -30,6 +39,14 @@ struct SideFacet {
   bool reflex_start = false;  // the section is non-convex at `a`: this facet owns that vertical edge
 };
 
+// An inclined hopper facet: the planar quad bottom[0] -> bottom[1] (at
+// z_floor) -> top[1] -> top[0] (at z = 0).
+struct HopperFacet {
+  Vec3 bottom[2], top[2];
+  Vec3 inward_normal;  // unit, into the silo (has a positive z part)
+  bool reflex_start = false;
+};
+
 struct WallPoint3 {
   bool counted = false;  // false where the point is shadowed (see above)
   Vec3 point{0, 0, 0};   // nearest point of the facet, m
@@ -37,12 +54,17 @@ struct WallPoint3 {
 };
 
 struct Walls {
-  std::vector<SideFacet> sides;  // facet index f < sides.size()
-  double height_m = 0.0;         // top of the vertical facets
-  bool floor = true;             // facet index sides.size() is the floor
+  std::vector<SideFacet> sides;     // facet index f < sides.size()
+  std::vector<HopperFacet> hopper;  // then the hopper facets (empty: flat floor)
+  double height_m = 0.0;            // top of the vertical facets
+  double floor_z_m = 0.0;           // the floor: 0, or -hopper height
+  bool floor = true;                // the last facet index is the floor
 
-  std::size_t facet_count() const { return sides.size() + (floor ? 1u : 0u); }
-  bool is_floor(std::size_t f) const { return f == sides.size(); }
+  std::size_t facet_count() const { return sides.size() + hopper.size() + (floor ? 1u : 0u); }
+  bool is_floor(std::size_t f) const { return f == sides.size() + hopper.size(); }
+  bool is_hopper(std::size_t f) const { return f >= sides.size() && f < sides.size() + hopper.size(); }
+  // Outward unit normal of facet f (into the wall), for the pressure accounting.
+  Vec3 outward_normal(std::size_t f) const;
   // Nearest point of facet f to the centre c, with the counting rule applied.
   WallPoint3 nearest(std::size_t f, const Vec3& c) const;
   // Plain distance from c to facet f (no counting rule): the neighbour-list test.
@@ -51,6 +73,12 @@ struct Walls {
 
 // Vertical facets along every edge of `section` (height `height_m`) plus the floor.
 Walls make_walls(const geometry::SiloSection& section, double height_m);
+// The same with the hopper of `silo` (if it has one) and its floor.
+Walls make_walls(const geometry::SiloGeometry& silo);
+
+// Nearest point of a hopper facet to c; `on_face` is true if it lies inside
+// the quad, `on_start_edge` if it lies on the inclined edge bottom[0]-top[0].
+Vec3 nearest_on_hopper(const HopperFacet& f, const Vec3& c, bool& on_face, bool& on_start_edge);
 
 // Nearest point of a vertical facet (no counting rule): the plan point clamped
 // to the edge, z clamped to [0, height]. `t_m` returns the clamped-free
