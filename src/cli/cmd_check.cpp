@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "silo/io/deposit_config.hpp"
 #include "silo/io/references.hpp"
 
 namespace silo::cli {
@@ -10,6 +11,10 @@ int run_check(const CommonOptions& opts) {
   const io::Config c = load_config(opts);
   const auto& s = c.silo.section;
   const auto ref = io::make_reference_setup(c, c.reference.packing_fraction, io::UnitWeightBasis::config);
+  // A [deposit] section is validated against the silo and material here too (exit 2 naming the key).
+  const auto dep = c.raw.values.lower_bound("deposit.");
+  const bool has_deposit = dep != c.raw.values.end() && dep->first.rfind("deposit.", 0) == 0;
+  const io::DepositSetup deposit = has_deposit ? io::read_deposit_setup(c) : io::DepositSetup{};
   std::printf("config %s: valid\n", c.raw.file.c_str());
   std::printf("section        %s, %zu vertices, %s\n", c.shape.c_str(), s.vertices().size(),
               s.is_convex() ? "convex" : "non-convex");
@@ -40,6 +45,12 @@ int run_check(const CommonOptions& opts) {
               ref.gamma.gamma_N_m3, ref.gamma.source.c_str(), ref.janssen.K,
               reference::to_string(c.reference.K_rule), ref.janssen.mu_w,
               reference::janssen_depth_m(ref.janssen));
+  if (has_deposit)
+    std::printf("deposit        %lld grains, r %.4g-%.4g m, %s fill, wall %s, %s\n",
+                static_cast<long long>(deposit.params.grains), deposit.params.min_radius_m(),
+                deposit.params.max_radius_m(), deposit.params.fill == deposit::Fill::rain ? "rain" : "point",
+                deposit.params.wall == deposit::WallModel::spheres ? "spheres" : "planes",
+                deposit.forces.friction ? "friction (no lift)" : "frictionless");
   return 0;
 }
 

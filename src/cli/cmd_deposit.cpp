@@ -67,7 +67,10 @@ int run_deposit(const CommonOptions& opts) {
   s["model"] = {{"wall", setup.params.wall == deposit::WallModel::spheres ? "spheres" : "planes"},
                 {"fill", setup.params.fill == deposit::Fill::rain ? "rain" : "point"},
                 {"friction", setup.params.friction},
-                {"max_amplification", setup.forces.max_amplification},
+                {"force_rule", setup.params.friction
+                                   ? "CA friction split with the no-lift condition; proportional where "
+                                     "no admissible split exists"
+                                   : "frictionless, unique (tension kept and counted)"},
                 {"mean_diameter_m", d_mean},
                 {"band_m", d_mean},
                 {"surface_m", z_s},
@@ -84,7 +87,10 @@ int run_deposit(const CommonOptions& opts) {
                  {"stages", st.stages},
                  {"disturbances", st.disturbances},
                  {"tensile_contacts", f.tensile},
-                 {"friction_fallbacks", f.friction_fallbacks},
+                 {"over_friction_contacts", f.over_friction},
+                 {"lifting_contacts", f.lifting},
+                 {"infeasible_grains", f.infeasible},
+                 {"singular_grains", f.singular},
                  {"upward_supports", f.upward},
                  {"wall_contacts", f.wall.size()},
                  {"floor_contacts", f.floor.size()}};
@@ -120,6 +126,18 @@ int run_deposit(const CommonOptions& opts) {
         "bulk packing fraction %.4f, coordination %.3f; weight %.6g N = wall %.6g N + floor %.6g N "
         "(residual %.2g)\n",
         phi, bulk.coordination, f.weight_N, f.wall_vertical_N, f.floor_N, f.balance_residual());
+    std::printf(
+        "forces (%s): %lld of %lld grains infeasible (proportional split); contacts %lld, of them tensile "
+        "%lld, over the friction limit %lld, lifting %lld\n",
+        setup.params.friction ? "friction, no lift" : "frictionless", static_cast<long long>(f.infeasible),
+        static_cast<long long>(st.placed), static_cast<long long>(f.contacts),
+        static_cast<long long>(f.tensile), static_cast<long long>(f.over_friction),
+        static_cast<long long>(f.lifting));
+    if (f.max_contact_N > f.weight_N)
+      std::fprintf(stderr,
+                   "warning: a contact force is %.3g times the total weight: the frictionless split of this "
+                   "isostatic packing amplifies with depth (docs/deposit.md)\n",
+                   f.max_contact_N / f.weight_N);
     std::printf("Janssen fit of p_h: K_eff = %.4g, z0 = %.4g m, p_sat = %.4g Pa, R^2 = %.3f\n", fit.K_eff,
                 fit.z0_m, fit.p_sat_Pa, fit.r2);
     std::printf(

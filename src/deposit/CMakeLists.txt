@@ -1,6 +1,6 @@
 # Sequential deposition with rolling and back-propagated static forces
 # (DESIGN §5). Plain C++/Eigen: no CGAL (the section's cached edges suffice),
-# no Boost.
+# no Boost. The friction split is the CA's (silo::ca, split_rules.hpp).
 add_library(silo_deposit
   depositor.cpp
   motion.cpp
@@ -8,4 +8,4 @@ add_library(silo_deposit
   forces.cpp
   analysis.cpp)
 add_library(silo::deposit ALIAS silo_deposit)
-target_link_libraries(silo_deposit PUBLIC silo::common silo::geometry silo::material PRIVATE silo_warnings)
+target_link_libraries(silo_deposit PUBLIC silo::common silo::geometry silo::material PRIVATE silo::ca silo_warnings)

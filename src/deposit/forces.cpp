@@ -1,6 +1,7 @@
 #include "silo/deposit/forces.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "silo/deposit/split.hpp"
 
@@ -19,6 +20,38 @@ std::size_t ForceResult::bytes() const {
   return load.capacity() * sizeof(Vec3) + contact.capacity() * sizeof(contact[0]) + carried.capacity() +
          wall.capacity() * sizeof(WallLoad) + floor.capacity() * sizeof(FloorLoad);
 }
+
+namespace {
+
+// The split of one grain on three supports (forces.hpp): the rule of `p`,
+// split_proportional where it has no answer (counted).
+Triple split_grain(const Vec3& F, const Triple& n, const std::array<double, 3>& mu, const ForceParams& p,
+                   ForceResult& out) {
+  if (p.friction) {
+    if (auto f = split_friction(F, n, mu, p.no_lift)) return *f;
+    ++out.infeasible;
+  } else if (const auto c = split_normal(F, n)) {
+    return Triple{(*c)[0] * n[0], (*c)[1] * n[1], (*c)[2] * n[2]};
+  } else {
+    ++out.singular;
+  }
+  return split_proportional(F, n);
+}
+
+// Counts the contact laws that f breaks (tolerance 1e-12 |F|: round-off of the 3x3 solves).
+void count_violations(const Vec3& F, const Triple& n, const std::array<double, 3>& mu, const Triple& f,
+                      bool friction, ForceResult& out) {
+  const double tol = 1e-12 * F.norm();
+  for (std::size_t j = 0; j < 3; ++j) {
+    const double fn = f[j].dot(n[j]);
+    if (fn < -tol) ++out.tensile;
+    if (friction && (f[j] - fn * n[j]).norm() > mu[j] * fn + tol) ++out.over_friction;
+    if (f[j].z() > tol) ++out.lifting;
+    if (n[j].z() > 0.0) ++out.upward;
+  }
+}
+
+}  // namespace
 
 ForceResult back_propagate(const Packing& pk, const geometry::SiloSection& section, const ForceParams& p) {
   ForceResult out;
@@ -40,43 +73,24 @@ ForceResult back_propagate(const Packing& pk, const geometry::SiloSection& secti
     const Vec3 F = out.load[i] + Vec3(0.0, 0.0, -weight);
     out.load[i] = F;
     const auto& sup = pk.support[i];
-    Triple f{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-    if (pk.n_support[i] == 3) {
-      Triple nrm, tan;
-      std::array<double, 3> mu{};
-      for (std::size_t j = 0; j < 3; ++j) {
-        nrm[j] = contact_normal(pk, section, i, sup[j]);
-        tan[j] = vertical_plane_tangent(nrm[j]);
-        mu[j] = sup[j] >= 0 && pk.is_grain(static_cast<std::size_t>(sup[j])) ? p.mu : p.mu_w;
-      }
-      std::optional<Triple> fr;
-      if (p.friction && !(fr = split_friction(F, nrm, tan, mu, p.max_amplification))) {
-        ++out.friction_fallbacks;
-        fr = split_proportional(F, nrm);
-      }
-      if (fr) {
-        f = *fr;
-      } else if (const auto c = split_normal(F, nrm)) {
-        for (std::size_t j = 0; j < 3; ++j) {
-          f[j] = (*c)[j] * nrm[j];
-          if ((*c)[j] < 0.0) ++out.tensile;
-        }
-      } else {
-        ++out.singular;
-      }
-    }
-    if (pk.n_support[i] != 3 || (f[0].isZero(0.0) && f[1].isZero(0.0) && f[2].isZero(0.0))) {
-      // floor grain (or a singular support set): the floor takes the load
+    if (pk.n_support[i] != 3) {  // on the floor: a rough base takes the whole load
       out.floor.push_back({pk.x[i], pk.y[i], -F.z()});
       out.floor_N += -F.z();
       out.contact[i][0] = F;
       ++out.contacts;
       continue;
     }
+    Triple nrm;
+    std::array<double, 3> mu{};
+    for (std::size_t j = 0; j < 3; ++j) {
+      nrm[j] = contact_normal(pk, section, i, sup[j]);
+      mu[j] = sup[j] >= 0 && pk.is_grain(static_cast<std::size_t>(sup[j])) ? p.mu : p.mu_w;
+    }
+    const Triple f = split_grain(F, nrm, mu, p, out);
+    count_violations(F, nrm, mu, f, p.friction, out);
     for (std::size_t j = 0; j < 3; ++j) {
       out.contact[i][j] = f[j];
       out.max_contact_N = std::max(out.max_contact_N, f[j].norm());
-      if (contact_normal(pk, section, i, sup[j]).z() > 0.0) ++out.upward;
       ++out.contacts;
       const std::int32_t s = sup[j];
       if (s >= 0 && pk.is_grain(static_cast<std::size_t>(s))) {
@@ -84,9 +98,9 @@ ForceResult back_propagate(const Packing& pk, const geometry::SiloSection& secti
         ++out.carried[static_cast<std::size_t>(s)];
       } else if (s >= 0) {
         out.load[static_cast<std::size_t>(s)] += f[j];
-        record_wall(pk.centre(i) + ri * contact_normal(pk, section, i, s), f[j]);
+        record_wall(pk.centre(i) + ri * nrm[j], f[j]);
       } else if (is_plane(s)) {
-        record_wall(pk.centre(i) + ri * contact_normal(pk, section, i, s), f[j]);
+        record_wall(pk.centre(i) + ri * nrm[j], f[j]);
       } else {
         out.floor.push_back({pk.x[i], pk.y[i], -f[j].z()});
         out.floor_N += -f[j].z();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "silo/ca/split_rules.hpp"
+
 namespace silo::deposit {
 
 std::optional<std::array<double, 3>> split_normal(const Vec3& F, const Triple& n) {
@@ -14,34 +16,34 @@ std::optional<std::array<double, 3>> split_normal(const Vec3& F, const Triple& n
                                n[0].dot(n[1].cross(F)) / det};
 }
 
-Vec3 vertical_plane_tangent(const Vec3& n) {
-  const Vec3 t = Vec3::UnitZ() - n.z() * n;
-  const double len = t.norm();
-  return len < 1e-12 ? Vec3::UnitX() : Vec3(t / len);
-}
-
-std::optional<Triple> split_friction(const Vec3& F, const Triple& n, const Triple& t,
-                                     const std::array<double, 3>& mu, double max_amplification) {
-  std::optional<Triple> best;
-  double best_max = max_amplification * F.norm();
-  const double tol = 1e-12 * F.norm();
-  for (int k = 0; k < 27; ++k) {
-    const int sel[3] = {k / 9 - 1, (k / 3) % 3 - 1, k % 3 - 1};  // -1, 0, +1 times phi_j
-    if (sel[0] == 0 && sel[1] == 0 && sel[2] == 0) continue;
-    Triple d;
-    for (std::size_t j = 0; j < 3; ++j) {
-      const double th = sel[j] * std::atan(mu[j]);
-      d[j] = std::cos(th) * n[j] + std::sin(th) * t[j];
-    }
-    const auto c = split_normal(F, d);
-    if (!c || (*c)[0] < -tol || (*c)[1] < -tol || (*c)[2] < -tol) continue;
-    const double m = std::max({(*c)[0], (*c)[1], (*c)[2]});
-    if (m <= best_max && (!best || m < best_max)) {
-      best_max = m;
-      best = Triple{(*c)[0] * d[0], (*c)[1] * d[1], (*c)[2] * d[2]};
-    }
+std::optional<Triple> split_friction(const Vec3& F, const Triple& n, const std::array<double, 3>& mu,
+                                     bool no_lift) {
+  // The no-lift contact set (split.hpp). ContactSet::add computes t_j from
+  // the true normal; the reference direction n_j + ref t_j then replaces
+  // n_j and the tau range is shifted by -ref (ref = 0 for a support below
+  // the equator, so the set is the CA's own one there).
+  ca::ContactSet set;
+  std::array<std::size_t, 3> of{};  // contact k of `set` is support of[k]
+  for (std::size_t j = 0; j < 3; ++j) {
+    // t_j,z = sin alpha_j = |e_z - n_z n| (the CA's tangent); tau at which f_j turns horizontal:
+    const double sin_a = (Vec3::UnitZ() - n[j].z() * n[j]).norm();
+    const double inf = std::numeric_limits<double>::infinity();
+    const double cot = sin_a > 1e-15 ? -n[j].z() / sin_a : (n[j].z() < 0.0 ? inf : -inf);
+    const double lo = -mu[j], hi = mu[j] <= cot || !no_lift ? mu[j] : std::min(0.0, cot);
+    if (hi < lo) continue;  // cannot be pressed down: carries nothing
+    const double ref = std::clamp(0.0, lo, hi);
+    const int k = set.count;
+    set.add(n[j], mu[j]);
+    set.n[k] = n[j] + ref * set.t[k];
+    set.tau_lo[k] = lo - ref;
+    set.tau_hi[k] = hi - ref;
+    of[static_cast<std::size_t>(k)] = j;
   }
-  return best;
+  const ca::SplitResult r = ca::split_friction(F, set);
+  if (!r.ok) return std::nullopt;
+  Triple f{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (int k = 0; k < set.count; ++k) f[of[static_cast<std::size_t>(k)]] = r.f[k];
+  return f;
 }
 
 Triple split_proportional(const Vec3& F, const Triple& n) {

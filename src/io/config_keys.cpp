@@ -85,10 +85,9 @@ const std::vector<KeyInfo>& known_keys() {
        "listed distribution \"r1 w1, r2 w2, ...\" (radius m, number weight) instead of r_min/r_max"},
       {"deposit.wall", "spheres (fixed wall spheres, default) | planes (the exact wall planes)"},
       {"deposit.friction",
-       "back-propagate with the seed's friction rule (true, default) or frictionless (false)"},
+       "back-propagate with the CA's friction rule, no-lift condition (true, default) or frictionless "
+       "(false)"},
       {"deposit.max_roll_steps", "bound on fall/roll stages per grain (default 200)"},
-      {"deposit.max_amplification",
-       "friction rule: admit splits with max contact force <= this x load (default 1.5)"},
       {"output.vtk", "write VTK files (true|false, default false)"},
       {"output.plot", "write a PNG plot with tools/plot_profile.py (true|false, default false)"},
   };

@@ -96,12 +96,6 @@ DepositSetup read_deposit_setup(const Config& c) {
   s.forces.friction = p.friction;
   s.forces.mu = c.material.mu();
   s.forces.mu_w = c.material.mu_w();
-  s.forces.max_amplification = read_double(raw, "deposit.max_amplification", 1.5);
-  if (s.forces.max_amplification < 1.0 || s.forces.max_amplification > 1e6)
-    throw InputError(describe(raw, "deposit.max_amplification") +
-                     ": must be in [1, 1e6] (a split has max c_j >= |F| / 3)");
-  if (has_key(raw, "deposit.max_amplification") && !p.friction)
-    throw InputError(describe(raw, "deposit.max_amplification") + ": only used with deposit.friction = true");
   deposit::validate(p, section);
   return s;
 }

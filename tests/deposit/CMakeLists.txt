@@ -1,4 +1,6 @@
-# Physics of the deposition (test_deposit.cpp) and the `silo deposit`
-# contract through the real binary (test_deposit_cli.cpp).
-silo_add_test(test_deposit SOURCES test_deposit.cpp test_deposit_cli.cpp LIBS silo::deposit)
+# Physics of the deposition (test_deposit.cpp: rests, packing, profile;
+# test_deposit_forces.cpp: back-propagated forces and split rules) and the
+# `silo deposit` contract through the real binary (test_deposit_cli.cpp).
+silo_add_test(test_deposit SOURCES test_deposit.cpp test_deposit_forces.cpp test_deposit_cli.cpp
+  LIBS silo::deposit silo::ca)
 add_dependencies(test_deposit silo)

@@ -1,43 +1,21 @@
-// Sequential deposition: the geometry of every rest and the exactness of the
-// back-propagated forces (issue 4, "Validation").
+// Sequential deposition: the geometry of every rest, the packing and the
+// band profile (issue 4, "Validation"); the forces are in test_deposit_forces.cpp.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "deposited.hpp"
 #include "silo/deposit/analysis.hpp"
 #include "silo/deposit/depositor.hpp"
 #include "silo/deposit/forces.hpp"
-#include "silo/deposit/split.hpp"
 #include "silo/geometry/shapes.hpp"
 
 using namespace silo;
 using namespace silo::deposit;
+using namespace silo::deposit::test;
 
 namespace {
-
-constexpr double kD = 1e-3;  // mean grain diameter of these tests, m
-
-struct Deposited {
-  geometry::SiloSection section;
-  Packing pk;
-  DepositStats stats;
-};
-
-Deposited run(geometry::SiloSection sec, DepositParams p, std::uint64_t seed) {
-  Depositor dep(sec, p, seed);
-  for (std::int64_t i = 0; i < p.grains; ++i) dep.drop_next();
-  return {std::move(sec), dep.packing(), dep.stats()};
-}
-
-DepositParams poly(std::int64_t n, WallModel wall) {
-  DepositParams p;
-  p.grains = n;
-  p.r_min_m = 0.4 * kD;
-  p.r_max_m = 0.6 * kD;
-  p.wall = wall;
-  return p;
-}
 
 // Contact point (sphere: its centre; plane: the foot point) used for the
 // support triangle of grain i.
@@ -118,129 +96,6 @@ TEST(Deposit, EveryGrainRestsOnThreeSupportsWallPlanes) {
   expect_no_overlap(r);
   for (std::size_t i = 0; i < r.pk.size(); ++i)
     EXPECT_GE(r.section.distance_to_wall_m(Vec2(r.pk.x[i], r.pk.y[i])), r.pk.r[i] - 1e-9 * kD);
-}
-
-namespace {
-
-ForceParams force_params(bool friction) {
-  ForceParams f;
-  f.density_kg_m3 = 2500.0;
-  f.friction = friction;
-  f.mu = std::tan(deg_to_rad(30.0));
-  f.mu_w = std::tan(deg_to_rad(20.0));
-  return f;
-}
-
-// Equilibrium of every grain from the stored contact forces alone:
-// own weight + forces of the grains resting on it = sum of its contact forces.
-void expect_equilibrium(const Deposited& r, const ForceResult& f, const ForceParams& fp) {
-  const std::size_t n = r.pk.size();
-  std::vector<Vec3> from_above(n, Vec3::Zero());
-  for (std::size_t i = 0; i < n; ++i)
-    if (r.pk.is_grain(i) && r.pk.n_support[i] == 3)
-      for (std::size_t j = 0; j < 3; ++j)
-        if (r.pk.support[i][j] >= 0)
-          from_above[static_cast<std::size_t>(r.pk.support[i][j])] += f.contact[i][j];
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!r.pk.is_grain(i)) continue;
-    const double w = fp.density_kg_m3 * 4.0 / 3.0 * pi * std::pow(r.pk.r[i], 3) * fp.gravity_m_s2;
-    const Vec3 load = from_above[i] + Vec3(0, 0, -w);
-    const Vec3 out = f.contact[i][0] + f.contact[i][1] + f.contact[i][2];
-    // 1e-12 of the load: the 3x3 solve is exact up to a few ulps times the condition number
-    EXPECT_LE((load - out).norm(), 1e-12 * load.norm()) << "grain " << i;
-  }
-  // global balance: weight = wall vertical + floor, to round-off of the sums
-  EXPECT_LE(std::abs(f.balance_residual()), 1e-10);
-}
-
-}  // namespace
-
-TEST(DepositForces, FrictionlessExactAndNonNegativeForTheWeight) {
-  const Deposited r = run(geometry::make_square(20 * kD), poly(3000, WallModel::spheres), 11);
-  const ForceParams fp = force_params(false);
-  const ForceResult f = back_propagate(r.pk, r.section, fp);
-  expect_equilibrium(r, f, fp);
-  // The weight alone decomposes with c_j >= 0 on every stable rest (the
-  // criterion of the rest, accepted at c_j >= -1e-12).
-  for (std::size_t i = 0; i < r.pk.size(); ++i) {
-    if (!r.pk.is_grain(i) || r.pk.n_support[i] != 3) continue;
-    Triple n;
-    for (std::size_t j = 0; j < 3; ++j) n[j] = contact_normal(r.pk, r.section, i, r.pk.support[i][j]);
-    const auto c = split_normal(Vec3(0, 0, -1), n);
-    ASSERT_TRUE(c);
-    for (double cj : *c) EXPECT_GE(cj, -1e-12) << "grain " << i;
-  }
-  std::printf("[ measured ] frictionless: %lld of %lld contacts tensile under the full load\n",
-              static_cast<long long>(f.tensile), static_cast<long long>(f.contacts));
-}
-
-TEST(DepositForces, FrictionRuleExactInsideTheConeWallPlanes) {
-  const Deposited r = run(geometry::make_hexagon(24 * kD), poly(2000, WallModel::planes), 12);
-  const ForceParams fp = force_params(true);
-  const ForceResult f = back_propagate(r.pk, r.section, fp);
-  expect_equilibrium(r, f, fp);
-  // No amplification chains: the conditioning bound and the proportional
-  // fallback keep every contact force below the whole weight (regression
-  // guard: without them single contacts reached 1e12 times the weight).
-  EXPECT_LT(f.max_contact_N, f.weight_N);
-  EXPECT_GT(f.wall_vertical_N, 0.0);
-  // Every grain split by the friction rule keeps each contact force inside
-  // its cone (|f_t| <= mu f_n, f_n >= 0; 1e-12 of the load for round-off);
-  // only the counted fallbacks may leave it.
-  std::int64_t outside = 0;
-  for (std::size_t i = 0; i < r.pk.size(); ++i) {
-    if (!r.pk.is_grain(i) || r.pk.n_support[i] != 3) continue;
-    bool ok = true;
-    for (std::size_t j = 0; j < 3; ++j) {
-      const std::int32_t s = r.pk.support[i][j];
-      const double mu = s >= 0 && r.pk.is_grain(static_cast<std::size_t>(s)) ? fp.mu : fp.mu_w;
-      const Vec3 n = contact_normal(r.pk, r.section, i, s);
-      const double fn = f.contact[i][j].dot(n), ft = (f.contact[i][j] - fn * n).norm();
-      const double tol = 1e-12 * f.load[i].norm();
-      ok = ok && fn >= -tol && ft <= mu * fn + tol;
-    }
-    if (!ok) ++outside;
-  }
-  EXPECT_LE(outside, f.friction_fallbacks);
-  std::printf(
-      "[ measured ] friction: %lld of %lld grains had no admitted friction candidate (proportional "
-      "fallback)\n",
-      static_cast<long long>(f.friction_fallbacks), static_cast<long long>(r.stats.placed));
-}
-
-TEST(DepositSplit, FrictionCandidateIsExactFeasibleAndAtTheAngle) {
-  // Three supports 120 deg apart at 35.26 deg from the vertical (FCC hollow),
-  // a load leaning sideways.
-  Triple n, t;
-  const double a = std::acos(std::sqrt(2.0 / 3.0));
-  for (std::size_t j = 0; j < 3; ++j) {
-    const double az = 2.0 * pi * static_cast<double>(j) / 3.0;
-    n[j] = Vec3(std::sin(a) * std::cos(az), std::sin(a) * std::sin(az), -std::cos(a));
-    t[j] = vertical_plane_tangent(n[j]);
-    EXPECT_NEAR(t[j].dot(n[j]), 0.0, 1e-15);
-  }
-  const Vec3 F(0.3, -0.1, -1.0);
-  const std::array<double, 3> mu{0.5, 0.5, 0.3};
-  const auto f = split_friction(F, n, t, mu);
-  ASSERT_TRUE(f);
-  EXPECT_LE(((*f)[0] + (*f)[1] + (*f)[2] - F).norm(), 1e-14);  // equilibrium to round-off
-  int at_angle = 0;
-  for (std::size_t j = 0; j < 3; ++j) {
-    const double fn = (*f)[j].dot(n[j]);
-    const double ft = ((*f)[j] - fn * n[j]).norm();
-    EXPECT_GE(fn, -1e-14);                                              // no tension
-    EXPECT_LE(ft, mu[j] * fn + 1e-14);                                  // inside the friction cone
-    EXPECT_NEAR(((*f)[j] - fn * n[j]).cross(t[j]).norm(), 0.0, 1e-14);  // in the vertical plane
-    if (std::abs(ft - mu[j] * fn) < 1e-12) ++at_angle;
-  }
-  EXPECT_GE(at_angle, 1);
-  // The bounded fallback: exact, each share at most the load.
-  const Triple q = split_proportional(F, n);
-  EXPECT_LE((q[0] + q[1] + q[2] - F).norm(), 1e-14);
-  for (const auto& fj : q) EXPECT_LE(fj.norm(), F.norm() * (1 + 1e-15));
-  const auto c = split_normal(F, n);
-  ASSERT_TRUE(c);
-  EXPECT_LE(((*c)[0] * n[0] + (*c)[1] * n[1] + (*c)[2] * n[2] - F).norm(), 1e-14);
 }
 
 TEST(Deposit, GrainDroppedOnAnApexRollsOff) {

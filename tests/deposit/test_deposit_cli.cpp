@@ -44,6 +44,21 @@ TEST(DepositCli, BadKeysExitTwoNamingTheKey) {
   expect_input_error("steps", "grains = 10\nmax_roll_steps = 2", "deposit.max_roll_steps = 2");
 }
 
+TEST(DepositCli, CheckValidatesTheDepositSection) {
+  const auto bad = write_config("check_bad.ini", base("grains = 10\nwall = glass"));
+  const auto r = run_silo("check --config " + bad.string(), "check_bad");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("deposit.wall = glass"), std::string::npos) << r.err;
+  const auto old = write_config("check_old.ini", base("grains = 10\nmax_amplification = 1.5"));
+  const auto o = run_silo("check --config " + old.string(), "check_old");
+  EXPECT_EQ(o.status, 2) << o.err;  // the bound of the former friction rule is gone
+  EXPECT_NE(o.err.find("unknown key deposit.max_amplification"), std::string::npos) << o.err;
+  const auto ok = write_config("check_ok.ini", base("grains = 10"));
+  const auto g = run_silo("check --config " + ok.string(), "check_ok");
+  EXPECT_EQ(g.status, 0) << g.err;
+  EXPECT_NE(g.out.find("deposit        10 grains"), std::string::npos) << g.out;
+}
+
 TEST(DepositCli, TooManyGrainsToFillIsRefused) {
   const auto cfg = write_config("huge.ini",
                                 "[silo]\nshape = circle\ndiameter = 6\nheight = 24\n"

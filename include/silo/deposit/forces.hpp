@@ -4,6 +4,16 @@
 // resting on it) is split onto its supports (split.hpp), and each share is
 // added to that support's load, or recorded as a wall / floor load. Older
 // grains never depend on newer ones, so one backward sweep is exact.
+//  * Frictionless: split_normal, unique. It is non-negative for each grain's
+//    own weight (the rest criterion), not for the full load: contacts with
+//    c_j < 0 are kept (the unique solution) and counted as `tensile`. A
+//    frictionless sequential packing is isostatic and cannot carry its own
+//    weight without tension; the counts are a result (docs/deposit.md).
+//  * Friction: split_friction (the CA's rule with the no-lift condition);
+//    a load outside the no-lift friction cone is `infeasible` and passed on
+//    by split_proportional. The other grains satisfy equilibrium, no
+//    tension, |f_t| <= mu f_n and f_z <= 0 to round-off.
+//  * Coplanar support normals (no 3x3 split): split_proportional, counted.
 //  * Floor grains (one support, the floor): the floor takes the whole load
 //    vector (a rough, glued base; its horizontal part is floor shear).
 //  * Contacts with wall spheres or wall planes are wall loads: normal part
@@ -24,10 +34,10 @@ namespace silo::deposit {
 struct ForceParams {
   double density_kg_m3 = 2500.0;  // solid density rho_s; m = rho_s 4/3 pi r^3
   double gravity_m_s2 = 9.81;
-  bool friction = false;           // seed's friction rule (split_friction) instead of frictionless
-  double mu = 0.0;                 // grain-grain friction coefficient tan(phi)
-  double mu_w = 0.0;               // grain-wall friction coefficient tan(phi_w)
-  double max_amplification = 1.5;  // friction: admitted candidates have max c_j <= this |F| (split.hpp)
+  bool friction = false;  // the friction rule (split_friction) instead of frictionless
+  double mu = 0.0;        // grain-grain friction coefficient tan(phi)
+  double mu_w = 0.0;      // grain-wall friction coefficient tan(phi_w)
+  bool no_lift = true;    // friction: the no-lift condition (split.hpp); false only to measure its effect
 };
 
 struct WallLoad {
@@ -50,11 +60,14 @@ struct ForceResult {
   std::vector<FloorLoad> floor;
   double weight_N = 0.0, wall_vertical_N = 0.0, floor_N = 0.0;
   std::int64_t contacts = 0;
-  std::int64_t tensile = 0;             // frictionless contacts with c_j < 0 (load outside the normal cone)
-  std::int64_t friction_fallbacks = 0;  // friction: no admitted candidate, split_proportional used
-  std::int64_t singular = 0;            // coplanar support normals (load sent to the floor as a last resort)
-  std::int64_t upward = 0;     // supports above the grain's centre (n_z > 0: wedged under an overhang)
-  double max_contact_N = 0.0;  // largest |f| of any contact
+  // Contacts and grains that break a contact law (tolerance 1e-12 |F_i|):
+  std::int64_t tensile = 0;        // contacts with f . n < 0
+  std::int64_t over_friction = 0;  // contacts with |f_t| > mu f_n (friction rule only)
+  std::int64_t lifting = 0;        // contacts with f_z > 0: the grain pushes its support up
+  std::int64_t infeasible = 0;     // friction: grains whose load no admissible split carries (proportional)
+  std::int64_t singular = 0;       // grains with coplanar support normals (proportional)
+  std::int64_t upward = 0;         // supports above the grain's centre (n_z > 0: wedged under an overhang)
+  double max_contact_N = 0.0;      // largest |f| of any contact
   double balance_residual() const { return (weight_N - wall_vertical_N - floor_N) / weight_N; }
   std::size_t bytes() const;
 };

@@ -22,34 +22,48 @@ using Triple = std::array<Vec3, 3>;
 // (|n_0 . n_1 x n_2| < 1e-12).
 std::optional<std::array<double, 3>> split_normal(const Vec3& F, const Triple& n);
 
-// Unit tangent of contact normal n in the vertical plane through n (the plane
-// through the two centres), pointing upward: normalize(e_z - (e_z . n) n);
-// e_x for a vertical n.
-Vec3 vertical_plane_tangent(const Vec3& n);
+// Friction: the CA's `friction` rule (ca::split_friction, the seed's rule:
+// friction in the vertical plane through the two centres, f_j = a_j (n_j +
+// tau_j t_j), one contact at the full friction angle and the others
+// frictionless, the smallest largest |f_j| among the admissible candidates;
+// basic solutions on three of the friction-limit generators where none is)
+// on the contact set of one grain with the **no-lift** condition: a grain
+// presses each support down, f_j,z <= 0. For contact j, at angle alpha_j from
+// the downward vertical (t_j,z = sin alpha_j > 0), f_j,z <= 0 iff
+// tau_j <= cot alpha_j = -n_j,z / t_j,z, so the CA's per-contact tau range
+// becomes
+//   [-mu_j, +mu_j]           if mu_j <= cot alpha_j (both senses press down);
+//   [-mu_j, min(0, cot a_j)] otherwise: friction acts downward only, as the
+//                            CA's smooth wall (ContactSet::add_wall, tau in
+//                            [-mu_w, 0]), which this reproduces exactly for
+//                            the horizontal normal of a wall plane;
+//   empty                    if cot alpha_j < -mu_j (the support lies more
+//                            than phi_j above the grain's equator: it cannot
+//                            be pressed down); the contact carries nothing.
+// A support above the equator has 0 outside its range; its reference
+// direction (the CA's "frictionless" tau = 0) is moved to the admissible tau
+// nearest to 0, tau = cot alpha_j, a horizontal push.
+// Why: without the condition the backward sweep diverges in a disordered
+// packing (docs/deposit.md: max contact 1e4 x the total weight at 50 d with
+// the CA's rule, 1e24 without its 3|F| bound), because forces of opposite
+// vertical sense let horizontal parts grow grain after grain. With it every
+// contact force points down, so sum_j |f_j,z| = |F_z| at every grain and the
+// vertical load through any grain is at most the total weight.
+// mu_j: tan(phi) of the contact. nullopt if no admissible candidate exists
+// (the load lies outside the no-lift friction cone of the three contacts, or
+// only candidates with a contact above the CA's bound 3|F| exist).
+// no_lift = false passes the plain CA contact set (tau in [-mu_j, mu_j]), to
+// measure what the condition does.
+std::optional<Triple> split_friction(const Vec3& F, const Triple& n, const std::array<double, 3>& mu,
+                                     bool no_lift = true);
 
-// Friction (the seed's static rule, as the CA `friction` split): friction acts
-// in the vertical plane through the two centres only. Each contact force is
-// f_j = c_j (cos th_j n_j + sin th_j t_j) with th_j in {-phi_j, 0, +phi_j},
-// phi_j = atan(mu_j), at least one th_j nonzero (at least one contact at the
-// full friction angle); for each of the 26 candidates the 3x3 system is
-// solved for c_j, candidates with every c_j >= -1e-12 |F| are feasible, and
-// the one with the smallest largest c_j wins (ties: the first in the order
-// th_0 slowest, th_1, th_2 fastest, each over -phi, 0, +phi).
-// Conditioning bound: a candidate whose largest c_j exceeds
-// max_amplification |F| is not admitted. Near-coplanar candidate directions
-// are feasible with huge opposing forces, and chained over a few grains such
-// rests amplified loads by 1e12 in tests; the bound stops the chains (1.5,
-// the ForceParams default, is about 3.7 times the ideal tripod's
-// c = |F| / (3 cos 35 deg); sensitivity measured in docs/deposit.md).
-// nullopt if no candidate is admitted (the caller falls back).
-std::optional<Triple> split_friction(const Vec3& F, const Triple& n, const Triple& t,
-                                     const std::array<double, 3>& mu, double max_amplification = 1.5);
-
-// Bounded fallback of the friction rule (no admitted candidate): f_j = w_j F with the shares w_j of
-// the grain's own weight on its normals (w = max(c_j, 0) / sum, c from
-// split_normal(-e_z, n); thirds if singular). Exact equilibrium, no
-// amplification (|f_j| <= |F|), but the force need not lie in the contact's
-// friction cone; the caller counts it.
+// The exact, bounded rule for a load that no admissible split carries:
+// f_j = w_j F with the shares w_j of the grain's own weight on its normals
+// (w = max(c_j, 0) / sum, c from split_normal(-e_z, n); thirds if singular).
+// Exact equilibrium; every f_j is parallel to F, so sum_j |f_j| = |F| (no
+// amplification) and the tilt of the load passes on unchanged (a downward F
+// gives downward f_j). The forces need not lie in their friction cones (nor
+// have f_j . n_j >= 0); the caller counts these grains.
 Triple split_proportional(const Vec3& F, const Triple& n);
 
 }  // namespace silo::deposit

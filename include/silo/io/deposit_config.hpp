@@ -16,9 +16,9 @@ struct DepositSetup {
 // Throws InputError naming key, value and origin. Defaults: radii uniform in
 // [0.45 d, 0.55 d] (d = material.grain_diameter; equal spheres would
 // crystallise on the flat floor), rain fill, wall spheres, the friction rule
-// (the frictionless split is exact but its tensile chains amplify loads, see
-// docs/deposit.md),
-// fill_height = silo.height; grains, when absent, is the count that fills
+// (the CA's split with the no-lift condition, deposit/split.hpp; the
+// frictionless split is exact but its tensile chains amplify loads, see
+// docs/deposit.md), fill_height = silo.height; grains, when absent, is the count that fills
 // fill_height at a solid fraction of 0.6 (refused above 5e7).
 DepositSetup read_deposit_setup(const Config& c);
 
