@@ -127,12 +127,12 @@ int run_deposit(const CommonOptions& opts) {
         "(residual %.2g)\n",
         phi, bulk.coordination, f.weight_N, f.wall_vertical_N, f.floor_N, f.balance_residual());
     std::printf(
-        "forces (%s): %lld of %lld grains infeasible (proportional split); contacts %lld, of them tensile "
-        "%lld, over the friction limit %lld, lifting %lld\n",
+        "forces (%s): %lld of %lld grains with the load outside the rule's cone (%s); contacts %lld, of "
+        "them tensile %lld, over the friction limit %lld, lifting %lld\n",
         setup.params.friction ? "friction, no lift" : "frictionless", static_cast<long long>(f.infeasible),
-        static_cast<long long>(st.placed), static_cast<long long>(f.contacts),
-        static_cast<long long>(f.tensile), static_cast<long long>(f.over_friction),
-        static_cast<long long>(f.lifting));
+        static_cast<long long>(st.placed), setup.params.friction ? "proportional split" : "tension kept",
+        static_cast<long long>(f.contacts), static_cast<long long>(f.tensile),
+        static_cast<long long>(f.over_friction), static_cast<long long>(f.lifting));
     if (f.max_contact_N > f.weight_N)
       std::fprintf(stderr,
                    "warning: a contact force is %.3g times the total weight: the frictionless split of this "

@@ -93,11 +93,12 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
   };
   auto lo = [&](int k) { return std::max(0.0, surface_m - (k + 1) * band_m); };
   auto hi = [&](int k) { return k == 0 ? std::numeric_limits<double>::infinity() : surface_m - k * band_m; };
-  std::vector<double> fn(static_cast<std::size_t>(nb)), fv(fn), solid(fn), coord(fn), count(fn);
+  std::vector<double> fn(static_cast<std::size_t>(nb)), fv(fn), solid(fn), coord(fn), count(fn), bad(fn);
   for (std::size_t i = 0; i < pk.size(); ++i) {
     if (!pk.is_grain(i)) continue;
     const auto k = static_cast<std::size_t>(band_of(pk.z[i]));
     coord[k] += pk.n_support[i] + f.carried[i];
+    bad[k] += f.infeasible_at[i];
     count[k] += 1.0;
     const int k0 = band_of(pk.z[i] + pk.r[i]), k1 = band_of(pk.z[i] - pk.r[i]);
     for (int kk = k0; kk <= k1; ++kk)
@@ -110,7 +111,7 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
     fv[k] += w.f_v_N;
   }
   LayerProfile prof;
-  std::vector<double> phi, cn;
+  std::vector<double> phi, cn, inf;
   for (int k = 0; k < nb; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     const double h_lo = lo(k), h_hi = std::min(hi(k), surface_m), mid = 0.5 * (h_lo + h_hi);
@@ -118,6 +119,7 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
     prof.rows.push_back({k, surface_m - mid, 0.0, fn[ku] / (U * thick), fv[ku] / (U * thick)});
     phi.push_back(solid[ku] / (A * thick));
     cn.push_back(count[ku] > 0 ? coord[ku] / count[ku] : 0.0);
+    inf.push_back(count[ku] > 0 ? bad[ku] / count[ku] : 0.0);
   }
   // p_v at each band centre: exact sums of weights / wall vertical loads above it
   std::vector<std::pair<double, double>> events;  // (height, +weight or -wall vertical)
@@ -135,6 +137,7 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
   }
   prof.add_column("packing_fraction", std::move(phi));
   prof.add_column("coordination", std::move(cn));
+  prof.add_column("infeasible_fraction", std::move(inf));
   return prof;
 }
 

@@ -18,22 +18,26 @@ Vec3 contact_normal(const Packing& pk, const geometry::SiloSection& section, std
 
 std::size_t ForceResult::bytes() const {
   return load.capacity() * sizeof(Vec3) + contact.capacity() * sizeof(contact[0]) + carried.capacity() +
-         wall.capacity() * sizeof(WallLoad) + floor.capacity() * sizeof(FloorLoad);
+         infeasible_at.capacity() + wall.capacity() * sizeof(WallLoad) + floor.capacity() * sizeof(FloorLoad);
 }
 
 namespace {
 
 // The split of one grain on three supports (forces.hpp): the rule of `p`,
-// split_proportional where it has no answer (counted).
+// split_proportional where it has no answer. `infeasible`: the load lies
+// outside the rule's admissible cone (friction: no split; frictionless: c_j < 0).
 Triple split_grain(const Vec3& F, const Triple& n, const std::array<double, 3>& mu, const ForceParams& p,
-                   ForceResult& out) {
+                   bool& infeasible, ForceResult& out) {
+  infeasible = false;
   if (p.friction) {
     if (auto f = split_friction(F, n, mu, p.no_lift)) return *f;
-    ++out.infeasible;
+    infeasible = true;
   } else if (const auto c = split_normal(F, n)) {
+    infeasible = std::min({(*c)[0], (*c)[1], (*c)[2]}) < -1e-12 * F.norm();
     return Triple{(*c)[0] * n[0], (*c)[1] * n[1], (*c)[2] * n[2]};
   } else {
     ++out.singular;
+    infeasible = true;
   }
   return split_proportional(F, n);
 }
@@ -59,6 +63,7 @@ ForceResult back_propagate(const Packing& pk, const geometry::SiloSection& secti
   out.load.assign(n, Vec3::Zero());
   out.contact.assign(n, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   out.carried.assign(n, 0);
+  out.infeasible_at.assign(n, 0);
   auto record_wall = [&](const Vec3& at, const Vec3& f) {
     const auto w = section.nearest_wall(Vec2(at.x(), at.y()));
     const Vec2 m = section.edges()[w.edge].outward_normal;
@@ -86,7 +91,10 @@ ForceResult back_propagate(const Packing& pk, const geometry::SiloSection& secti
       nrm[j] = contact_normal(pk, section, i, sup[j]);
       mu[j] = sup[j] >= 0 && pk.is_grain(static_cast<std::size_t>(sup[j])) ? p.mu : p.mu_w;
     }
-    const Triple f = split_grain(F, nrm, mu, p, out);
+    bool infeasible = false;
+    const Triple f = split_grain(F, nrm, mu, p, infeasible, out);
+    out.infeasible_at[i] = infeasible ? 1 : 0;
+    out.infeasible += infeasible ? 1 : 0;
     count_violations(F, nrm, mu, f, p.friction, out);
     for (std::size_t j = 0; j < 3; ++j) {
       out.contact[i][j] = f[j];

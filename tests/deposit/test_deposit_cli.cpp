@@ -81,8 +81,11 @@ TEST(DepositCli, RunWritesEveryFileAndSameSeedSameBytes) {
     EXPECT_EQ(ta, slurp_file(b / f)) << f;
   }
   const std::string layers = slurp_file(a / "deposit_layers.csv");
-  EXPECT_EQ(layers.rfind("layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,packing_fraction,coordination,p_v_janssen_Pa", 0),
-            0u);
+  EXPECT_EQ(
+      layers.rfind(
+          "layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,packing_fraction,coordination,infeasible_fraction,p_v_janssen_Pa",
+          0),
+      0u);
   const std::string summary = slurp_file(a / "deposit_summary.json");
   for (const char* key : {"\"grains\": 1500", "\"balance_residual\"", "\"grains_per_second\"",
                           "\"failed_grains\"", "\"packing_fraction\"", "\"K_eff\""})

@@ -80,6 +80,7 @@ void expect_friction_invariants(const Deposited& r, const char* name) {
     const auto& fc = f.contact[i];
     const double tol = 1e-12 * F.norm();  // round-off of the 3x3 solves
     const auto rule = split_friction(F, c.n, c.mu);
+    EXPECT_EQ(f.infeasible_at[i], rule ? 0 : 1) << "grain " << i;
     if (!rule) {
       ++infeasible;
       const Triple q = split_proportional(F, c.n);
@@ -136,8 +137,9 @@ TEST(DepositForces, FrictionlessExactAndNonNegativeForTheWeight) {
   }
   EXPECT_EQ(f.singular, 0);
   std::printf(
-      "[ measured ] frictionless: %lld of %lld contacts tensile, %lld lifting under the full load; max "
-      "contact %.3g W\n",
+      "[ measured ] frictionless: %lld of %lld grains, %lld of %lld contacts tensile, %lld lifting under the "
+      "full load; max contact %.3g W\n",
+      static_cast<long long>(f.infeasible), static_cast<long long>(r.stats.placed),
       static_cast<long long>(f.tensile), static_cast<long long>(f.contacts),
       static_cast<long long>(f.lifting), f.max_contact_N / f.weight_N);
 }

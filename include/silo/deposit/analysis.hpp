@@ -17,7 +17,9 @@
 //    p_h = sum of wall normal loads in the band / (U b), p_w likewise with
 //          the vertical (frictional) wall loads;
 //    packing_fraction = exact sphere-slab volume of the grains in the band /
-//          (A b); coordination = mean over grains with centre in the band.
+//          (A b); coordination = mean over grains with centre in the band;
+//    infeasible_fraction = share of those grains whose load lies outside
+//          the admissible cone of the force rule (forces.hpp).
 
 #include <cstdint>
 #include <string>
@@ -43,7 +45,7 @@ BulkStats bulk_stats(const Packing& pk, const ForceResult& f, const geometry::Si
 double grain_volume_m3(const Packing& pk);
 double equivalent_surface_m(const Packing& pk, const geometry::SiloSection& section, double packing_fraction);
 
-// Layer profile with extra columns packing_fraction and coordination.
+// Layer profile with extra columns packing_fraction, coordination, infeasible_fraction.
 LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometry::SiloSection& section,
                           double band_m, double surface_m, double density_kg_m3, double gravity_m_s2);
 

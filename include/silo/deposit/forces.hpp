@@ -56,6 +56,7 @@ struct ForceResult {
   std::vector<Vec3> load;                    // per sphere: F_i passed on (grains); received (wall spheres), N
   std::vector<std::array<Vec3, 3>> contact;  // per sphere: force on each support, N
   std::vector<std::uint8_t> carried;         // per sphere: number of grains resting on it
+  std::vector<std::uint8_t> infeasible_at;   // per sphere: 1 if its load lies outside the rule's cone
   std::vector<WallLoad> wall;
   std::vector<FloorLoad> floor;
   double weight_N = 0.0, wall_vertical_N = 0.0, floor_N = 0.0;
@@ -64,10 +65,12 @@ struct ForceResult {
   std::int64_t tensile = 0;        // contacts with f . n < 0
   std::int64_t over_friction = 0;  // contacts with |f_t| > mu f_n (friction rule only)
   std::int64_t lifting = 0;        // contacts with f_z > 0: the grain pushes its support up
-  std::int64_t infeasible = 0;     // friction: grains whose load no admissible split carries (proportional)
-  std::int64_t singular = 0;       // grains with coplanar support normals (proportional)
-  std::int64_t upward = 0;         // supports above the grain's centre (n_z > 0: wedged under an overhang)
-  double max_contact_N = 0.0;      // largest |f| of any contact
+  // Grains whose load lies outside the admissible cone of the rule: friction,
+  // no admissible split (proportional split used); frictionless, some c_j < 0.
+  std::int64_t infeasible = 0;
+  std::int64_t singular = 0;   // grains with coplanar support normals (proportional)
+  std::int64_t upward = 0;     // supports above the grain's centre (n_z > 0: wedged under an overhang)
+  double max_contact_N = 0.0;  // largest |f| of any contact
   double balance_residual() const { return (weight_N - wall_vertical_N - floor_N) / weight_N; }
   std::size_t bytes() const;
 };
