@@ -135,8 +135,9 @@ int run_deposit(const CommonOptions& opts) {
         static_cast<long long>(f.over_friction), static_cast<long long>(f.lifting));
     if (f.max_contact_N > f.weight_N)
       std::fprintf(stderr,
-                   "warning: a contact force is %.3g times the total weight: the frictionless split of this "
-                   "isostatic packing amplifies with depth (docs/deposit.md)\n",
+                   "warning: a contact force is %.3g times the total weight: the split amplifies loads "
+                   "with depth (expected for the frictionless split of an isostatic packing, "
+                   "docs/deposit.md)\n",
                    f.max_contact_N / f.weight_N);
     std::printf("Janssen fit of p_h: K_eff = %.4g, z0 = %.4g m, p_sat = %.4g Pa, R^2 = %.3f\n", fit.K_eff,
                 fit.z0_m, fit.p_sat_Pa, fit.r2);

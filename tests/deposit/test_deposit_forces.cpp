@@ -145,7 +145,8 @@ TEST(DepositForces, FrictionlessExactAndNonNegativeForTheWeight) {
 }
 
 TEST(DepositForces, FrictionRuleInvariantsWallSpheres) {
-  expect_friction_invariants(run(geometry::make_square(20 * kD), poly(3000, WallModel::spheres), 11),
+  // ~30 d deep: below ~10 d a third of the loads lie outside the no-lift cone
+  expect_friction_invariants(run(geometry::make_square(20 * kD), poly(12000, WallModel::spheres), 11),
                              "square, wall spheres");
 }
 
