@@ -7,6 +7,7 @@ add_executable(silo
   cmd_janssen.cpp
   cmd_ca.cpp
   cmd_dem.cpp
+  dem_outputs.cpp
   cmd_deposit.cpp)
 target_link_libraries(silo PRIVATE silo::io Boost::program_options silo_warnings)
 target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"

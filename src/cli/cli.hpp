@@ -21,7 +21,8 @@ struct CommonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> threads;
   bool quiet = false;
-  bool resume = false;
+  bool resume = false;                // --resume [FILE]
+  std::filesystem::path resume_file;  // empty: the newest checkpoint in out_dir
 };
 
 struct Command {

@@ -1,17 +1,21 @@
 // `silo dem`: DEM filling of the silo (issue 5). Writes dem_layers.csv,
-// dem_summary.json and dem_energy.csv; a progress line goes to stderr.
+// dem_summary.json and dem_energy.csv; a progress line goes to stderr;
+// checkpoints every dem.checkpoint_every steps, and --resume continues from
+// one to the same result as an uninterrupted run.
 
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <sstream>
+#include <filesystem>
 
 #include "cli.hpp"
+#include "dem_outputs.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
 #include "silo/dem/filling.hpp"
+#include "silo/io/checkpoint.hpp"
 #include "silo/io/dem_config.hpp"
 #include "silo/io/output.hpp"
 #include "silo/io/references.hpp"
@@ -21,32 +25,49 @@
 namespace silo::cli {
 namespace {
 
-// dem_energy.csv: one row per output step; balance_error = total - total at t = 0.
-class EnergyLog {
- public:
-  explicit EnergyLog(const dem::Energies& start) : e0_(start.total()) {
-    out_ << "t_s,step,kinetic_J,potential_J,elastic_J,dissipated_normal_J,dissipated_tangential_J,"
-            "dissipated_damping_J,balance_error_J,unbalanced_ratio,kinetic_ratio\n";
-    row(0.0, 0, start, 0.0, 0.0);
-  }
-  void add(const dem::Progress& p) { row(p.time_s, p.step, p.energies, p.unbalanced, p.kinetic_ratio); }
-  double last_error_J() const { return last_error_; }
-  double start_J() const { return e0_; }
-  std::string text() const { return out_.str(); }
+constexpr const char* kCheckpointPrefix = "dem_checkpoint_";
+// Keys that may differ between a run and its resume (they change no result).
+const std::vector<std::string> kResumeFree{"dem.checkpoint_every"};
 
- private:
-  void row(double t, std::uint64_t step, const dem::Energies& e, double unb, double kin) {
-    last_error_ = e.total() - e0_;
-    out_ << io::format_double(t) << ',' << step;
-    for (double v : {e.kinetic_J, e.potential_J, e.elastic_J, e.dissipated_normal_J,
-                     e.dissipated_tangential_J, e.dissipated_damping_J, last_error_, unb, kin})
-      out_ << ',' << io::format_double(v);
-    out_ << '\n';
+std::string checkpoint_payload(const dem::Engine& e, const dem::FillState& st, const EnergyLog& log) {
+  ByteWriter w;
+  e.save_state(w);
+  st.save(w);
+  log.save(w);
+  return w.bytes();
+}
+
+// Restores the engine, the filling state and the energy log from the
+// checkpoint that --resume names (or the newest in --out). Returns its path.
+std::filesystem::path resume(const CommonOptions& opts, const std::string& fingerprint, dem::Engine& engine,
+                             dem::FillState& st, EnergyLog& log) {
+  std::filesystem::path path = opts.resume_file;
+  if (path.empty()) {
+    const auto newest = io::newest_checkpoint(opts.out_dir, kCheckpointPrefix);
+    if (!newest)
+      throw InputError("--resume: no checkpoint " + std::string(kCheckpointPrefix) + "*.bin in " +
+                       opts.out_dir.string() + " (a run writes them with dem.checkpoint_every = N)");
+    path = *newest;
   }
-  double e0_;
-  double last_error_ = 0.0;
-  std::ostringstream out_;
-};
+  const io::CheckpointFile ck = io::read_checkpoint(path);
+  io::require_same_config(path, ck, fingerprint);
+  try {
+    ByteReader r(ck.payload);
+    engine.load_state(r);
+    st.load(r);
+    log.load(r);
+    if (!r.at_end()) throw InputError("trailing bytes in the state");
+  } catch (const InputError& e) {
+    throw InputError("--resume " + path.string() + ": " + e.what());
+  }
+  return path;
+}
+
+// A fresh run starts over: checkpoints of an earlier run in --out would
+// otherwise be taken for this run's by a later --resume.
+void remove_old_checkpoints(const std::filesystem::path& dir) {
+  while (const auto old = io::newest_checkpoint(dir, kCheckpointPrefix)) std::filesystem::remove(*old);
+}
 
 }  // namespace
 
@@ -65,22 +86,43 @@ int run_dem(const CommonOptions& opts) {
     }
   }();
   dem::Engine& engine = built.engine;
-  const std::size_t n = engine.grains().size();
   const double area = c.silo.section.area_m2();
   const double perimeter = c.silo.section.perimeter_m();
 
+  const std::uint64_t seed = opts.seed.value_or(1);
+  const std::string fingerprint = io::config_fingerprint(c.raw, seed, kResumeFree);
+  dem::FillState st;
   EnergyLog energy(engine.energies());
+  std::filesystem::path resumed_from;
+  if (opts.resume)
+    resumed_from = resume(opts, fingerprint, engine, st, energy);
+  else
+    remove_old_checkpoints(opts.out_dir);
+  const std::uint64_t first_step = engine.steps();
+
+  dem::FillHooks hooks;
   const auto t_run = Clock::now();
   const std::clock_t cpu_run = std::clock();
-  const dem::FillResult r = dem::run_filling(engine, p, d, area, [&](const dem::Progress& pr) {
+  hooks.output = [&](const dem::Progress& pr) {
     energy.add(pr);
     if (opts.quiet) return;
-    const double rate = double(n) * double(pr.step) / std::max(seconds_since(t_run), 1e-9);
+    const double rate =
+        double(engine.grains().size()) * double(pr.step - first_step) / std::max(seconds_since(t_run), 1e-9);
     std::fprintf(
         stderr,
         "\rdem %-7s t = %.4f s  step %llu  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g grain-steps/s ",
         pr.phase, pr.time_s, static_cast<unsigned long long>(pr.step), pr.kinetic_ratio, pr.unbalanced, rate);
-  });
+  };
+  std::uint64_t checkpoints = 0;
+  hooks.checkpoint_every = p.checkpoint_every;
+  hooks.checkpoint = [&](const dem::Engine& e, const dem::FillState& fs) {
+    io::write_checkpoint(opts.out_dir, kCheckpointPrefix,
+                         {fingerprint, e.steps(), e.time_s(), checkpoint_payload(e, fs, energy)});
+    ++checkpoints;
+  };
+  dem::run_filling(engine, st, p, d, area, hooks);
+  const dem::FillResult& r = st;
+  const std::size_t n = engine.grains().size();
   const double run_s = seconds_since(t_run);
   const double cpu_s = double(std::clock() - cpu_run) / CLOCKS_PER_SEC;  // all threads
   if (!opts.quiet) std::fprintf(stderr, "\n");
@@ -97,7 +139,8 @@ int run_dem(const CommonOptions& opts) {
 
   const double carried = r.sums.floor_N + r.sums.wall_vertical_N_total;
   const double samples = std::max(1, r.sums.samples);
-  const double steps_per_s = double(engine.steps()) / std::max(run_s, 1e-9);
+  const std::uint64_t steps_run = engine.steps() - first_step;  // in this process
+  const double steps_per_s = double(steps_run) / std::max(run_s, 1e-9);
   nlohmann::json s = summary_header("dem", c, ref);
   s["dem"] = {{"contact", p.contact},
               {"youngs_modulus_Pa", p.law.youngs_modulus_Pa},
@@ -133,17 +176,21 @@ int run_dem(const CommonOptions& opts) {
   s["packing"] = {{"bulk", r.layout.packing_bulk},
                   {"surface_height_m", r.layout.surface_z_m},
                   {"rule", "H_fill = V_solid / (A phi_bulk), phi_bulk over 0.2..0.8 of the top height"}};
-  s["energy"] = {{"start_J", energy.start_J()},
+  s["energy"] = {{"inserted_J", energy.last_inserted_J()},
                  {"balance_error_J", energy.last_error_J()},
-                 {"balance_error_relative_to_start",
-                  energy.start_J() != 0 ? energy.last_error_J() / energy.start_J() : 0.0}};
+                 {"balance_error_relative_to_inserted",
+                  energy.last_inserted_J() != 0 ? energy.last_error_J() / energy.last_inserted_J() : 0.0}};
+  s["checkpoints"] = {{"every_steps", p.checkpoint_every},
+                      {"written", checkpoints},
+                      {"resumed_from", resumed_from.string()},
+                      {"resumed_at_step", first_step}};
   s["fit"] = {{"p_h", fit_json(fit)}};
   s["threads"] = omp_get_max_threads();
   s["elapsed_s"] = seconds_since(t0);
   s["run_s"] = run_s;
   s["grain_steps_per_s"] = double(n) * steps_per_s;
   s["cpu_s"] = cpu_s;  // on a shared machine: grain-steps per CPU second = grains * steps / cpu_s
-  s["grain_steps_per_cpu_s"] = double(n) * double(engine.steps()) / std::max(cpu_s, 1e-9);
+  s["grain_steps_per_cpu_s"] = double(n) * double(steps_run) / std::max(cpu_s, 1e-9);
   s["memory_bytes_per_grain"] = double(engine.memory_bytes()) / double(n);
 
   io::write_file_atomic(opts.out_dir / "dem_layers.csv", io::profile_csv(profile));

@@ -98,7 +98,7 @@ io::Config load_config(const CommonOptions& opts) { return io::build_config(read
 std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, char** argv) {
   CommonOptions o;
   o.command = cmd.name;
-  std::string config, out = "out";
+  std::string config, out = "out", resume;
   std::uint64_t seed = 0;
   int threads = 0;
   po::options_description desc(std::string("silo ") + cmd.name + " " + cmd.args + "\n  " + cmd.summary +
@@ -109,11 +109,19 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
                                                                        "output directory (default out/)")(
       "seed", po::value<std::uint64_t>(&seed), "random seed (fixes every random choice)")(
       "threads", po::value<int>(&threads), "worker threads (default: all cores)")(
-      "resume", po::bool_switch(&o.resume), "continue from the last checkpoint in --out, where supported")(
+      "resume", po::value<std::string>(&resume)->implicit_value(""),
+      "continue from a checkpoint: --resume (the newest in --out) or --resume FILE (silo dem)")(
       "quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
+  // An implicit value is only taken from "--resume=FILE": join "--resume FILE".
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "--resume" && !args[i + 1].empty() && args[i + 1][0] != '-') {
+      args[i] += "=" + args[i + 1];
+      args.erase(args.begin() + std::ptrdiff_t(i) + 1);
+    }
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    po::store(po::command_line_parser(args).options(desc).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw InputError(std::string(e.what()) + " (see silo " + cmd.name + " --help)");
@@ -127,6 +135,10 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   o.config_path = config;
   o.out_dir = out;
   if (vm.count("seed")) o.seed = seed;
+  if (vm.count("resume")) {
+    o.resume = true;
+    o.resume_file = resume;
+  }
   if (vm.count("threads")) {
     if (threads < 1 || threads > 1024)
       throw InputError("--threads " + std::to_string(threads) + ": must be in [1, 1024]");

@@ -7,8 +7,10 @@ add_library(silo_dem
   particles.cpp
   neighbours.cpp
   engine.cpp
+  engine_state.cpp
   params.cpp
   measure.cpp
-  filling.cpp)
+  filling.cpp
+  fill_state.cpp)
 add_library(silo::dem ALIAS silo_dem)
 target_link_libraries(silo_dem PUBLIC silo::common silo::geometry silo::material OpenMP::OpenMP_CXX)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
 
 namespace silo::dem {
 namespace {
@@ -21,16 +22,31 @@ void add_moment(std::array<double, 6>& m, const Vec3& f, const Vec3& arm) {
 }  // namespace
 
 Engine::Engine(EngineSetup setup, Particles grains) : s_(std::move(setup)), p_(std::move(grains)) {
-  double r_max = 0.0;
+  double r_max = s_.max_radius_m;
   for (double r : p_.radius) r_max = std::max(r_max, r);
+  s_.max_radius_m = r_max;
   // Cells at least 2 r_max + skin wide, and not many more cells than grains
   // (a large, sparsely filled box would otherwise cost more than the grains).
   const Vec3 ext = s_.domain_max - s_.domain_min;
-  const double max_cells = 4.0 * double(p_.size()) + 64.0;
+  const double max_cells = 4.0 * double(std::max(p_.size(), s_.grid_grains)) + 64.0;
   const double cell = std::max(2.0 * r_max + s_.skin_m, std::cbrt(ext.x() * ext.y() * ext.z() / max_cells));
   grid_ = make_grid(s_.domain_min, s_.domain_max, cell);
+  for (std::size_t i = 0; i < p_.size(); ++i) inserted_J_ += creation_energy(i);
   update_neighbours();
   compute_forces(false);
+}
+
+double Engine::creation_energy(std::size_t i) const {
+  return 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.omega[i].squaredNorm() / p_.inv_inertia[i]) -
+         p_.mass[i] * s_.gravity.dot(p_.pos[i]);
+}
+
+void Engine::add_grain(const Vec3& x, const Vec3& v, double r, double rho) {
+  if (r > s_.max_radius_m) throw std::logic_error("Engine::add_grain: radius above the grid's max_radius_m");
+  p_.add(x, v, r, rho);
+  p_.force.back() = p_.mass.back() * s_.gravity;
+  inserted_J_ += creation_energy(p_.size() - 1);
+  invalidate();
 }
 
 void Engine::step(bool record) {
@@ -236,6 +252,7 @@ Energies Engine::energies() const {
     e.dissipated_damping_J += p_.diss_damping[i];
     if (i < rec_.elastic_J.size()) e.elastic_J += rec_.elastic_J[i];
   }
+  e.inserted_J = inserted_J_;
   return e;
 }
 
@@ -251,30 +268,6 @@ double Engine::unbalanced_force_ratio() const {
   }
   if (nc == 0 || contact <= 0.0) return std::numeric_limits<double>::infinity();
   return (net / double(p_.size())) / (contact / double(nc));
-}
-
-}  // namespace silo::dem
-
-namespace silo::dem {
-namespace {
-
-template <class T>
-std::size_t bytes(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
-}
-
-}  // namespace
-
-std::size_t Engine::memory_bytes() const {
-  const Particles& p = p_;
-  const NeighbourLists& l = lists_;
-  return bytes(p.pos) + bytes(p.vel) + bytes(p.omega) + bytes(p.force) + bytes(p.torque) + bytes(p.radius) +
-         bytes(p.mass) + bytes(p.inv_mass) + bytes(p.inv_inertia) + bytes(p.id) + bytes(p.diss_normal) +
-         bytes(p.diss_tangential) + bytes(p.diss_damping) + bytes(l.offset) + bytes(l.partner) + bytes(l.xi) +
-         bytes(l.force) + bytes(l.n_cross_ft) + bytes(l.half_overlap) + bytes(l.rev_offset) +
-         bytes(l.rev_entry) + bytes(l.wall_offset) + bytes(l.wall_facet) + bytes(l.wall_xi) +
-         bytes(l.wall_force) + bytes(l.wall_point) + bytes(l.pos_at_build) + bytes(rec_.moment) +
-         bytes(rec_.elastic_J) + bytes(rec_.contact_force_N) + bytes(rec_.contacts);
 }
 
 }  // namespace silo::dem

@@ -92,46 +92,82 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   return SiloEngine{Engine(std::move(s), std::move(grains)), t_c, dt};
 }
 
-FillResult run_filling(Engine& e, const DemParams& p, double d_m, double area_m2,
-                       const std::function<void(const Progress&)>& observe) {
-  FillResult res;
+namespace {
+
+// One settle step; on output steps the stop test; at the stop the band
+// layout and the averaging window.
+void settle_iteration(Engine& e, FillState& st, const DemParams& p, double d_m, double area_m2, bool record,
+                      const FillHooks& h) {
   const auto every = static_cast<std::uint64_t>(p.output_every);
   const double dt = e.setup().dt_s;
-  for (;;) {
-    const bool out = (e.steps() + 1) % every == 0;
-    e.step(out);
-    if (out) {
-      res.at_stop = progress(e, "settle", d_m);
-      observe(res.at_stop);
-      if (e.time_s() >= p.settle_time_s && res.at_stop.unbalanced < p.settle_unbalanced &&
-          res.at_stop.kinetic_ratio < p.settle_kinetic) {
-        res.stop = StopReason::settled;
-        break;
-      }
-    }
-    if (e.time_s() >= p.max_time_s - 0.5 * dt) {
-      res.stop = StopReason::time_limit;
-      if (!out) {
-        e.step(true);  // the stop state needs a recorded force stage
-        res.at_stop = progress(e, "settle", d_m);
-        observe(res.at_stop);
-      }
-      break;
+  const bool out = (e.steps() + 1) % every == 0;
+  e.step(out || record);
+  bool stop = false;
+  if (out) {
+    st.at_stop = progress(e, "settle", d_m);
+    if (h.output) h.output(st.at_stop);
+    if (e.time_s() >= p.settle_time_s && st.at_stop.unbalanced < p.settle_unbalanced &&
+        st.at_stop.kinetic_ratio < p.settle_kinetic) {
+      st.stop = StopReason::settled;
+      stop = true;
     }
   }
-  res.stop_time_s = e.time_s();
-  res.layout = make_bands(e.grains(), area_m2, p.band_height_m.value_or(2.0 * d_m));
-  const auto window =
+  if (!stop && e.time_s() >= p.max_time_s - 0.5 * dt) {
+    st.stop = StopReason::time_limit;
+    stop = true;
+    if (!out) {
+      e.step(true);  // the stop state needs a recorded force stage
+      st.at_stop = progress(e, "settle", d_m);
+      if (h.output) h.output(st.at_stop);
+    }
+  }
+  if (!stop) return;
+  st.stop_time_s = e.time_s();
+  st.layout = make_bands(e.grains(), area_m2, p.band_height_m.value_or(2.0 * d_m));
+  st.window_steps =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p.average_time_s / dt)));
-  const auto sample_every = static_cast<std::uint64_t>(p.sample_every);
-  for (std::uint64_t s = 1; s <= window; ++s) {
-    const bool sample = s % sample_every == 0 || s == window;
-    const bool out = (e.steps() + 1) % every == 0;
-    e.step(sample || out);
-    if (sample) add_sample(res.sums, e, res.layout);
-    if (out) observe(progress(e, "average", d_m));
+  st.phase = FillPhase::average;
+}
+
+// One step of the averaging window, sampled every sample_every steps and at its end.
+void average_iteration(Engine& e, FillState& st, const DemParams& p, double d_m, bool record,
+                       const FillHooks& h) {
+  const std::uint64_t s = ++st.window_done;
+  const bool sample = s % static_cast<std::uint64_t>(p.sample_every) == 0 || s == st.window_steps;
+  const bool out = (e.steps() + 1) % static_cast<std::uint64_t>(p.output_every) == 0;
+  e.step(sample || out || record);
+  if (sample) add_sample(st.sums, e, st.layout);
+  if (out && h.output) h.output(progress(e, "average", d_m));
+  if (s == st.window_steps) st.phase = FillPhase::done;
+}
+
+}  // namespace
+
+void run_filling(Engine& e, FillState& st, const DemParams& p, double d_m, double area_m2,
+                 const FillHooks& h) {
+  const std::uint64_t frame_every = h.frame ? h.frame_every : 0;
+  const std::uint64_t ck_every = h.checkpoint ? h.checkpoint_every : 0;
+  while (st.phase != FillPhase::done) {
+    const std::uint64_t before = e.steps();
+    const bool frame = frame_every != 0 && (before + 1) % frame_every == 0;
+    if (st.phase == FillPhase::settle)
+      settle_iteration(e, st, p, d_m, area_m2, frame, h);
+    else
+      average_iteration(e, st, p, d_m, frame, h);
+    if (frame) h.frame(e);
+    // The time-limit stop may take two steps: a multiple can be passed, not hit.
+    if (ck_every != 0 && st.phase != FillPhase::done && e.steps() / ck_every != before / ck_every)
+      h.checkpoint(e, st);
   }
-  return res;
+}
+
+FillResult run_filling(Engine& e, const DemParams& p, double d_m, double area_m2,
+                       const std::function<void(const Progress&)>& observe) {
+  FillState st;
+  FillHooks h;
+  h.output = observe;
+  run_filling(e, st, p, d_m, area_m2, h);
+  return st;
 }
 
 }  // namespace silo::dem

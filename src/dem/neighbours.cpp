@@ -35,16 +35,18 @@ SavedHistory save_history(const Particles& p, const std::vector<std::uint32_t>& 
                           const std::vector<Vec3>& xi, KeyOf key_of) {
   SavedHistory h;
   const std::size_t n = p.size();
-  if (offset.size() != n + 1) return h;
+  // Grains appended since the build (rain) sit after the old slots and have no history yet.
+  if (offset.empty() || offset.size() - 1 > n) return h;
+  const std::size_t n_old = offset.size() - 1;
   h.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < n; ++s)
+  for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = offset[s]; e < offset[s + 1]; ++e)
       if (xi[e] != Vec3::Zero()) ++h.start[p.id[s] + 1];
   for (std::size_t g = 0; g < n; ++g) h.start[g + 1] += h.start[g];
   h.key.resize(h.start[n]);
   h.xi.resize(h.start[n]);
   std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
-  for (std::size_t s = 0; s < n; ++s)
+  for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = offset[s]; e < offset[s + 1]; ++e)
       if (xi[e] != Vec3::Zero()) {
         const std::uint32_t at = fill[p.id[s]]++;
@@ -59,16 +61,17 @@ SavedHistory save_history(const Particles& p, const std::vector<std::uint32_t>& 
 SavedHistory save_pair_history(const Particles& p, const NeighbourLists& l) {
   SavedHistory h;
   const std::size_t n = p.size();
-  if (l.offset.size() != n + 1) return h;
+  if (l.offset.empty() || l.offset.size() - 1 > n) return h;
+  const std::size_t n_old = l.offset.size() - 1;
   h.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < n; ++s)
+  for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = l.offset[s]; e < l.offset[s + 1]; ++e)
       if (l.xi[e] != Vec3::Zero()) ++h.start[std::min(p.id[s], p.id[l.partner[e]]) + 1];
   for (std::size_t g = 0; g < n; ++g) h.start[g + 1] += h.start[g];
   h.key.resize(h.start[n]);
   h.xi.resize(h.start[n]);
   std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
-  for (std::size_t s = 0; s < n; ++s)
+  for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = l.offset[s]; e < l.offset[s + 1]; ++e)
       if (l.xi[e] != Vec3::Zero()) {
         const std::uint32_t a = p.id[s], b = p.id[l.partner[e]];

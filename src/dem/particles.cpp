@@ -30,19 +30,7 @@ void Particles::add(const Vec3& x, const Vec3& v, double r, double rho) {
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& new_to_old) {
-  permute_one(pos, new_to_old);
-  permute_one(vel, new_to_old);
-  permute_one(omega, new_to_old);
-  permute_one(force, new_to_old);
-  permute_one(torque, new_to_old);
-  permute_one(radius, new_to_old);
-  permute_one(mass, new_to_old);
-  permute_one(inv_mass, new_to_old);
-  permute_one(inv_inertia, new_to_old);
-  permute_one(id, new_to_old);
-  permute_one(diss_normal, new_to_old);
-  permute_one(diss_tangential, new_to_old);
-  permute_one(diss_damping, new_to_old);
+  for_each_array(*this, [&](auto& v) { permute_one(v, new_to_old); });
 }
 
 }  // namespace silo::dem

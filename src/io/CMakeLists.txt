@@ -3,6 +3,7 @@ add_library(silo_io
   config_readers.cpp
   config.cpp
   output.cpp
+  checkpoint.cpp
   references.cpp
   summary.cpp
   ca_config.cpp

@@ -26,8 +26,8 @@ InputError with_origin(const RawConfig& raw, const InputError& e) {
 
 dem::DemParams read_dem_params(const Config& c) {
   const RawConfig& raw = c.raw;
-  for (const char* key : {"dem.discharge_at", "dem.checkpoint_every"})
-    if (has_key(raw, key)) throw InputError(describe(raw, key) + ": not implemented yet in the DEM core");
+  if (has_key(raw, "dem.discharge_at"))
+    throw InputError(describe(raw, "dem.discharge_at") + ": not implemented yet in the DEM core");
   dem::DemParams p;
   p.contact = read_word(raw, "dem.contact", p.contact);
   p.law.youngs_modulus_Pa = read_double(raw, "dem.youngs_modulus", p.law.youngs_modulus_Pa);
@@ -53,6 +53,7 @@ dem::DemParams read_dem_params(const Config& c) {
   p.sample_every = read_int(raw, "dem.sample_every", p.sample_every);
   p.output_every = read_int(raw, "dem.output_every", p.output_every);
   p.band_height_m = optional_double(raw, "dem.band_height");
+  p.checkpoint_every = read_uint64(raw, "dem.checkpoint_every", p.checkpoint_every);
   try {
     dem::validate(p);
   } catch (const InputError& e) {

@@ -59,5 +59,84 @@ TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
   EXPECT_NE(r.err.find("unknown key dem.frobnicate"), std::string::npos) << r.err;
 }
 
+// The summary without what legitimately differs between two runs of one
+// config: timings, vector capacities and the checkpoint bookkeeping.
+nlohmann::json comparable_summary(const std::filesystem::path& dir) {
+  auto s = nlohmann::json::parse(slurp_file(dir / "dem_summary.json"));
+  for (const char* k : {"elapsed_s", "run_s", "grain_steps_per_s", "cpu_s", "grain_steps_per_cpu_s",
+                        "memory_bytes_per_grain", "checkpoints"})
+    s.erase(k);
+  s["inputs"].erase("config_file");
+  return s;
+}
+
+TEST(DemCli, ResumeFromACheckpointGivesTheSameFilesAsAStraightRun) {
+  // The tiny run has 37,500 steps (settled at 0.37 s + the window); its
+  // checkpoints at 15,000 and 30,000 steps. Resuming from the first one (as
+  // after a crash there) must write byte-identical CSVs and the same summary
+  // but for timings; --resume without FILE takes the newest one.
+  const auto cfg = tiny_config().string();
+  const auto straight = scratch_dir("dem_straight"), ck = scratch_dir("dem_ck");
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + straight.string(), "dem_straight");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --set dem.checkpoint_every=15000",
+               "dem_ck");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto first = ck / "dem_checkpoint_000000015000.bin";
+  ASSERT_TRUE(std::filesystem::exists(first));
+  ASSERT_TRUE(std::filesystem::exists(ck / "dem_checkpoint_000000030000.bin"));
+  for (const char* f : {"dem_layers.csv", "dem_energy.csv", "dem_summary.json"})
+    std::filesystem::remove(ck / f);
+  r = run_silo("dem --config " + cfg + " --out " + ck.string() + " --threads 2 --resume " + first.string(),
+               "dem_resume");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("dem average"), std::string::npos) << "the progress line: " << r.err;
+  EXPECT_EQ(slurp_file(ck / "dem_layers.csv"), slurp_file(straight / "dem_layers.csv"));
+  EXPECT_EQ(slurp_file(ck / "dem_energy.csv"), slurp_file(straight / "dem_energy.csv"));
+  EXPECT_EQ(comparable_summary(ck), comparable_summary(straight));
+  const auto s = nlohmann::json::parse(slurp_file(ck / "dem_summary.json"));
+  EXPECT_EQ(s["checkpoints"]["resumed_at_step"], 15000);
+  // Without FILE: the newest (30,000).
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume", "dem_resume2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp_file(ck / "dem_summary.json"))["checkpoints"]["resumed_at_step"],
+            30000);
+  EXPECT_EQ(slurp_file(ck / "dem_layers.csv"), slurp_file(straight / "dem_layers.csv"));
+}
+
+TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
+  const auto cfg = tiny_config().string();
+  const auto ck = scratch_dir("dem_ck_bad");
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume", "dem_none");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--resume: no checkpoint dem_checkpoint_*.bin in"), std::string::npos) << r.err;
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() +
+                   " --set dem.checkpoint_every=30000 --set dem.max_time=0.31 --set dem.settle_time=0.3",
+               "dem_ck_short");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto file = ck / "dem_checkpoint_000000030000.bin";
+  ASSERT_TRUE(std::filesystem::exists(file));
+  // Another config: refused, the differing key named.
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume --set dem.friction=0.3",
+               "dem_other");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("was written for another config: dem.friction = (absent) there, 0.3 here"),
+            std::string::npos)
+      << r.err;
+  // Another seed is another config too.
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() +
+                   " --set dem.max_time=0.31 --set dem.settle_time=0.3 --seed 5 --resume",
+               "dem_seed");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("seed = 1 there, 5 here"), std::string::npos) << r.err;
+  // A file that is not a checkpoint.
+  std::ofstream(ck / "junk.bin") << "not a checkpoint";
+  r = run_silo(
+      "dem --quiet --config " + cfg + " --out " + ck.string() + " --resume " + (ck / "junk.bin").string(),
+      "dem_junk");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("junk.bin: not a silo checkpoint"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace silo

@@ -3,6 +3,7 @@
 // and with a fixed, documented algorithm, so a seed gives the same numbers on
 // every platform and library version (std::mt19937 distributions do not).
 
+#include <array>
 #include <cstdint>
 
 namespace silo {
@@ -35,6 +36,12 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   // Uniform in [a, b).
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  // The four state words, for checkpoints: set_state(state()) continues the
+  // same sequence.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<std::uint64_t, 4>& s) {
+    for (int i = 0; i < 4; ++i) s_[i] = s[std::size_t(i)];
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "silo/common/bytes.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/dem/contact_law.hpp"
 #include "silo/dem/neighbours.hpp"
@@ -35,6 +36,11 @@ struct EngineSetup {
   double damping_1_s = 0.0;  // global viscous damping c: F -= c m v, T -= c I omega
   Vec3 domain_min{0, 0, 0};  // box of the cell grid, m
   Vec3 domain_max{1, 1, 1};
+  // The grid is sized once, for grains up to this radius (0: the largest
+  // grain given to the engine) and about this many grains (0: as many as
+  // given); grains inserted later must not be larger.
+  double max_radius_m = 0.0;
+  std::size_t grid_grains = 0;
   std::ptrdiff_t parallel_min = kParallelMin;  // loops over fewer grains run serially (tests lower it)
 };
 
@@ -48,6 +54,10 @@ struct GrainRecord {
   std::vector<std::uint32_t> contacts;  // number of touching contacts
 };
 
+template <class R, class F>
+requires std::same_as<std::remove_const_t<R>, GrainRecord>
+void for_each_array(R& r, F&& f) { f(r.moment), f(r.elastic_J), f(r.contact_force_N), f(r.contacts); }
+
 struct Energies {
   double kinetic_J = 0.0;    // translational + rotational
   double potential_J = 0.0;  // -m g . x (z = 0 at the floor)
@@ -55,10 +65,14 @@ struct Energies {
   double dissipated_normal_J = 0.0;
   double dissipated_tangential_J = 0.0;
   double dissipated_damping_J = 0.0;
+  // Kinetic + potential energy the grains brought with them when they were
+  // created (at t = 0, or when rain inserted them): what the rest must add up to.
+  double inserted_J = 0.0;
   double total() const {
     return kinetic_J + potential_J + elastic_J + dissipated_normal_J + dissipated_tangential_J +
            dissipated_damping_J;
   }
+  double balance_error_J() const { return total() - inserted_J; }
 };
 
 class Engine {
@@ -67,6 +81,19 @@ class Engine {
 
   // One velocity-Verlet step; with `record` the force stage also fills record().
   void step(bool record = false);
+
+  // Appends a solid sphere between steps (rain insertion): its id is size(),
+  // the lists are rebuilt at the next step (keeping the others' history), and
+  // its first half kick sees gravity (it has no contacts yet). r must not
+  // exceed the grid's max_radius_m (logic_error).
+  void add_grain(const Vec3& x, const Vec3& v, double r, double rho);
+
+  // Everything the next steps read, bit for bit: grains, lists and their
+  // tangential history, records, grid, time, step and energy accumulators.
+  // load_state on an engine built from the same setup continues exactly as
+  // the saved one would have (checkpoints). Throws InputError on bad data.
+  void save_state(ByteWriter& out) const;
+  void load_state(ByteReader& in);
 
   const Particles& grains() const { return p_; }
   Particles& grains() { return p_; }  // tests set up states; call invalidate() after moving grains
@@ -96,6 +123,7 @@ class Engine {
   template <class Law, bool Record>
   void gather(const Law& law);
   void kick();
+  double creation_energy(std::size_t i) const;  // kinetic + potential of grain i, J
 
   EngineSetup s_;
   Particles p_;
@@ -105,6 +133,7 @@ class Engine {
   double max_disp2_ = 0.0;  // m^2, since the last build
   double time_s_ = 0.0;
   std::uint64_t steps_ = 0;
+  double inserted_J_ = 0.0;  // see Energies::inserted_J
 };
 
 }  // namespace silo::dem

@@ -42,7 +42,7 @@ struct SiloEngine {
 SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
                             const DemParams& p);
 
-enum class StopReason { settled, time_limit };
+enum class StopReason : std::uint8_t { settled, time_limit };
 const char* to_string(StopReason r);
 
 struct Progress {
@@ -54,16 +54,44 @@ struct Progress {
   double kinetic_ratio = 0.0;  // E_kin / (N m g d)
 };
 
-struct FillResult {
+enum class FillPhase : std::uint8_t { settle, average, done };
+
+// Everything the filling scenario carries from step to step besides the
+// engine: the phase, the stop, the band layout and the sampling sums. With
+// the engine's state it is a complete checkpoint of the run.
+struct FillState {
+  FillPhase phase = FillPhase::settle;
   StopReason stop = StopReason::time_limit;
   double stop_time_s = 0.0;
   Progress at_stop;
   BandLayout layout;
   BandSums sums;
+  std::uint64_t window_steps = 0;  // length of the averaging window (steps)
+  std::uint64_t window_done = 0;   // steps of it already run
+
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);  // throws InputError on bad data
+};
+using FillResult = FillState;
+
+// Observers, called between steps (STYLE §1): `output` at every output step
+// (progress line, energy rows); `frame` after every `frame_every`-th step,
+// which is then a recording step (VTK); `checkpoint` after the step that
+// completes a multiple of `checkpoint_every` (the state passed is complete:
+// resuming from it repeats the rest of the run exactly). 0 = never.
+struct FillHooks {
+  std::function<void(const Progress&)> output;
+  std::uint64_t frame_every = 0;
+  std::function<void(const Engine&)> frame;
+  std::uint64_t checkpoint_every = 0;
+  std::function<void(const Engine&, const FillState&)> checkpoint;
 };
 
-// Runs the stop rule and the averaging window; `observe` is called between
-// steps at every output step (progress line, energy rows).
+// Runs the stop rule and the averaging window from `state` (a fresh FillState
+// or one loaded from a checkpoint together with the engine) to the end.
+void run_filling(Engine& engine, FillState& state, const DemParams& p, double d_m, double area_m2,
+                 const FillHooks& hooks);
+// The same from the start, with only an output observer.
 FillResult run_filling(Engine& engine, const DemParams& p, double d_m, double area_m2,
                        const std::function<void(const Progress&)>& observe);
 

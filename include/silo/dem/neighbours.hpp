@@ -62,6 +62,15 @@ struct NeighbourLists {
   std::uint64_t builds = 0;
 };
 
+// Calls f(array) for every array of the lists (checkpoints, memory).
+template <class L, class F>
+requires std::same_as<std::remove_const_t<L>, NeighbourLists>
+void for_each_array(L& l, F&& f) {
+  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.n_cross_ft), f(l.half_overlap), f(l.rev_offset);
+  f(l.rev_entry), f(l.wall_offset), f(l.wall_facet), f(l.wall_xi), f(l.wall_force), f(l.wall_point);
+  f(l.pos_at_build);
+}
+
 // Sorts `p` by cell and rebuilds `lists` (see the header comment).
 void rebuild(Particles& p, NeighbourLists& lists, const CellGrid& grid, const Walls& walls, double skin_m,
              std::ptrdiff_t parallel_min = kParallelMin);

@@ -37,6 +37,7 @@ struct DemParams {
   int sample_every = 100;               // steps between samples in the window
   int output_every = 1000;              // steps between energy rows / progress lines / stop tests
   std::optional<double> band_height_m;  // absent: 2 d
+  std::uint64_t checkpoint_every = 0;   // steps between checkpoints (0: none)
 };
 
 // Throws InputError naming the dem.* key, the value and the limit.

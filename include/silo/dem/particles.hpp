@@ -4,8 +4,10 @@
 // the grains are re-sorted by cell; `id` is the stable identity (insertion
 // order) that keys the contact history and the output.
 
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "silo/common/vec.hpp"
@@ -53,5 +55,15 @@ struct Particles {
   // Reorders every array so that new slot s holds old slot new_to_old[s].
   void permute(const std::vector<std::uint32_t>& new_to_old);
 };
+
+// Calls f(array) for every per-grain array of p (Particles or const
+// Particles): permute, checkpoints and the memory count see an array added
+// here without a change of their own.
+template <class P, class F>
+requires std::same_as<std::remove_const_t<P>, Particles>
+void for_each_array(P& p, F&& f) {
+  f(p.pos), f(p.vel), f(p.omega), f(p.force), f(p.torque), f(p.radius), f(p.mass), f(p.inv_mass);
+  f(p.inv_inertia), f(p.id), f(p.diss_normal), f(p.diss_tangential), f(p.diss_damping);
+}
 
 }  // namespace silo::dem

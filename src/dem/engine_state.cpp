@@ -1,0 +1,87 @@
+// The engine's state as bytes (checkpoints) and its memory footprint. Both go
+// through the for_each_array visitors of Particles, NeighbourLists and
+// GrainRecord, so an array added there is saved and counted without a change
+// here.
+//
+// Everything is saved, including what the next force stage overwrites before
+// reading (the per-entry forces): the cost is small, and it keeps "the next
+// step reads only saved bits" true without an argument per array. The slot
+// order and the lists are saved as they are, not rebuilt: a rebuild at the
+// resume step would re-sort the grains and change the summation order, and
+// the resumed run would no longer be bit-identical to the uninterrupted one.
+
+#include <string>
+
+#include "silo/dem/engine.hpp"
+
+namespace silo::dem {
+namespace {
+
+constexpr std::uint32_t kStateTag = 0x454e4731;  // "ENG1"
+
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+void Engine::save_state(ByteWriter& out) const {
+  out.put(kStateTag);
+  out.put(std::uint64_t(p_.size()));
+  for_each_array(p_, [&](const auto& v) { out.put(v); });
+  for_each_array(lists_, [&](const auto& v) { out.put(v); });
+  out.put(lists_.builds);
+  for_each_array(rec_, [&](const auto& v) { out.put(v); });
+  out.put(grid_.origin);
+  out.put(grid_.cell_m);
+  for (int c : {grid_.nx, grid_.ny, grid_.nz}) out.put(c);
+  out.put(max_disp2_);
+  out.put(time_s_);
+  out.put(steps_);
+  out.put(inserted_J_);
+}
+
+void Engine::load_state(ByteReader& in) {
+  if (in.get<std::uint32_t>() != kStateTag) throw InputError("not an engine state");
+  const auto n = in.get<std::uint64_t>();
+  Particles p;
+  for_each_array(p, [&](auto& v) {
+    in.get(v);
+    if (v.size() != n) throw InputError("grain arrays of unequal length");
+  });
+  NeighbourLists l;
+  for_each_array(l, [&](auto& v) { in.get(v); });
+  in.get(l.builds);
+  GrainRecord rec;
+  for_each_array(rec, [&](auto& v) { in.get(v); });
+  CellGrid g;
+  in.get(g.origin);
+  in.get(g.cell_m);
+  for (int* c : {&g.nx, &g.ny, &g.nz}) in.get(*c);
+  // The lists index the grains: a mismatch would read out of bounds.
+  const bool lists_ok = l.offset.size() == n + 1 && l.rev_offset.size() == n + 1 &&
+                        l.wall_offset.size() == n + 1 && l.partner.size() == l.offset.back() &&
+                        l.wall_facet.size() == l.wall_offset.back() && l.pos_at_build.size() == n;
+  if (!lists_ok) throw InputError("neighbour lists do not match the grains");
+  if (g.nx != grid_.nx || g.ny != grid_.ny || g.nz != grid_.nz || g.cell_m != grid_.cell_m)
+    throw InputError("cell grid differs from this set-up's");
+  in.get(max_disp2_);
+  in.get(time_s_);
+  in.get(steps_);
+  in.get(inserted_J_);
+  p_ = std::move(p);
+  lists_ = std::move(l);
+  rec_ = std::move(rec);
+}
+
+std::size_t Engine::memory_bytes() const {
+  std::size_t b = 0;
+  const auto add = [&](const auto& v) { b += bytes(v); };
+  for_each_array(p_, add);
+  for_each_array(lists_, add);
+  for_each_array(rec_, add);
+  return b;
+}
+
+}  // namespace silo::dem
