@@ -29,18 +29,20 @@ constexpr const char* kCheckpointPrefix = "dem_checkpoint_";
 // Keys that may differ between a run and its resume (they change no result).
 const std::vector<std::string> kResumeFree{"dem.checkpoint_every"};
 
-std::string checkpoint_payload(const dem::Engine& e, const dem::FillState& st, const EnergyLog& log) {
+std::string checkpoint_payload(const dem::Engine& e, const dem::FillState& st, const EnergyLog& log,
+                               const VtkSeries& vtk) {
   ByteWriter w;
   e.save_state(w);
   st.save(w);
   log.save(w);
+  vtk.save(w);
   return w.bytes();
 }
 
 // Restores the engine, the filling state and the energy log from the
 // checkpoint that --resume names (or the newest in --out). Returns its path.
 std::filesystem::path resume(const CommonOptions& opts, const std::string& fingerprint, dem::Engine& engine,
-                             dem::FillState& st, EnergyLog& log) {
+                             dem::FillState& st, EnergyLog& log, VtkSeries& vtk) {
   std::filesystem::path path = opts.resume_file;
   if (path.empty()) {
     const auto newest = io::newest_checkpoint(opts.out_dir, kCheckpointPrefix);
@@ -56,6 +58,7 @@ std::filesystem::path resume(const CommonOptions& opts, const std::string& finge
     engine.load_state(r);
     st.load(r);
     log.load(r);
+    vtk.load(r);
     if (!r.at_end()) throw InputError("trailing bytes in the state");
   } catch (const InputError& e) {
     throw InputError("--resume " + path.string() + ": " + e.what());
@@ -93,9 +96,10 @@ int run_dem(const CommonOptions& opts) {
   const std::string fingerprint = io::config_fingerprint(c.raw, seed, kResumeFree);
   dem::FillState st;
   EnergyLog energy(engine.energies());
+  VtkSeries vtk;
   std::filesystem::path resumed_from;
   if (opts.resume)
-    resumed_from = resume(opts, fingerprint, engine, st, energy);
+    resumed_from = resume(opts, fingerprint, engine, st, energy, vtk);
   else
     remove_old_checkpoints(opts.out_dir);
   const std::uint64_t first_step = engine.steps();
@@ -113,14 +117,18 @@ int run_dem(const CommonOptions& opts) {
         "\rdem %-7s t = %.4f s  step %llu  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g grain-steps/s ",
         pr.phase, pr.time_s, static_cast<unsigned long long>(pr.step), pr.kinetic_ratio, pr.unbalanced, rate);
   };
+  hooks.frame_every = p.vtk_every;
+  hooks.frame = [&](const dem::Engine& e) { vtk.write_frame(opts.out_dir, e); };
   std::uint64_t checkpoints = 0;
   hooks.checkpoint_every = p.checkpoint_every;
   hooks.checkpoint = [&](const dem::Engine& e, const dem::FillState& fs) {
     io::write_checkpoint(opts.out_dir, kCheckpointPrefix,
-                         {fingerprint, e.steps(), e.time_s(), checkpoint_payload(e, fs, energy)});
+                         {fingerprint, e.steps(), e.time_s(), checkpoint_payload(e, fs, energy, vtk)});
     ++checkpoints;
   };
   dem::run_filling(engine, st, p, d, area, hooks);
+  // The final state as the last frame (the last step recorded: a sample).
+  if (p.vtk_every != 0 && vtk.last_step() != engine.steps()) vtk.write_frame(opts.out_dir, engine);
   const dem::FillResult& r = st;
   const std::size_t n = engine.grains().size();
   const double run_s = seconds_since(t_run);
@@ -180,6 +188,9 @@ int run_dem(const CommonOptions& opts) {
                  {"balance_error_J", energy.last_error_J()},
                  {"balance_error_relative_to_inserted",
                   energy.last_inserted_J() != 0 ? energy.last_error_J() / energy.last_inserted_J() : 0.0}};
+  s["vtk"] = {{"every_steps", p.vtk_every},
+              {"frames", vtk.frames()},
+              {"collection", vtk.frames() ? "dem_grains.pvd" : ""}};
   s["checkpoints"] = {{"every_steps", p.checkpoint_every},
                       {"written", checkpoints},
                       {"resumed_from", resumed_from.string()},
@@ -204,7 +215,8 @@ int run_dem(const CommonOptions& opts) {
     std::printf("dem: weight %.6g N = floor %.6g N + walls %.6g N (balance %.2e); packing %.4f; K_eff %.3g\n",
                 r.sums.weight_N, r.sums.floor_N / samples, r.sums.wall_vertical_N_total / samples,
                 carried / samples / r.sums.weight_N - 1.0, r.layout.packing_bulk, fit.K_eff);
-    std::printf("wrote %s, dem_summary.json, dem_energy.csv\n", (opts.out_dir / "dem_layers.csv").c_str());
+    std::printf("wrote %s, dem_summary.json, dem_energy.csv%s\n", (opts.out_dir / "dem_layers.csv").c_str(),
+                vtk.frames() ? ", dem_grains.pvd + dem_grains_*.vtp" : "");
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "silo/io/output.hpp"
 #include "silo/io/references.hpp"
 #include "silo/io/summary.hpp"
+#include "silo/io/vtk.hpp"
 #include "silo/reference/janssen_fit.hpp"
 
 namespace silo::cli {
@@ -24,6 +25,23 @@ deposit::Depositor fill(const geometry::SiloSection& section, const deposit::Dep
   deposit::Depositor dep(section, p, seed);
   for (std::int64_t i = 0; i < p.grains && dep.stats().top_m < p.fill_height_m; ++i) dep.drop_next();
   return dep;
+}
+
+// The grains for ParaView: radius_m, force_N (|load passed on|), supports.
+io::PointCloud grains_cloud(const deposit::Packing& pk, const deposit::ForceResult& f) {
+  io::PointCloud c;
+  std::vector<double> r, force, supports;
+  for (std::size_t i = 0; i < pk.size(); ++i) {
+    if (!pk.is_grain(i)) continue;
+    c.points.push_back(pk.centre(i));
+    r.push_back(pk.r[i]);
+    force.push_back(f.load[i].norm());
+    supports.push_back(pk.n_support[i]);
+  }
+  c.add_scalar("radius_m", std::move(r));
+  c.add_scalar("force_N", std::move(force));
+  c.add_scalar("supports", std::move(supports), true);
+  return c;
 }
 
 }  // namespace
@@ -61,7 +79,10 @@ int run_deposit(const CommonOptions& opts) {
   io::write_file_atomic(opts.out_dir / "deposit_layers.csv", io::profile_csv(profile));
   io::write_file_atomic(opts.out_dir / "deposit_floor.csv", deposit::floor_csv(f));
   io::write_file_atomic(opts.out_dir / "deposit_forces_hist.csv", deposit::force_histogram_csv(f, 0.1));
-  if (c.output.vtk) io::write_file_atomic(opts.out_dir / "deposit_grains.vtk", deposit::grains_vtk(pk, f));
+  if (c.output.vtk)
+    io::write_stream_atomic(opts.out_dir / "deposit_grains.vtk", [&](std::ostream& out) {
+      io::write_legacy_vtk(out, grains_cloud(pk, f), "silo deposit grains");
+    });
   nlohmann::json s = summary_header("deposit", c, ref);
   s["seed"] = seed;
   s["model"] = {{"wall", setup.params.wall == deposit::WallModel::spheres ? "spheres" : "planes"},

@@ -1,5 +1,7 @@
 #include "dem_outputs.hpp"
 
+#include <cstdio>
+
 #include "silo/io/output.hpp"
 
 namespace silo::cli {
@@ -31,6 +33,50 @@ void EnergyLog::load(ByteReader& in) {
   in.get(last_error_);
   in.get(last_inserted_);
   in.get(text_);
+}
+
+void VtkSeries::write_frame(const std::filesystem::path& dir, const dem::Engine& e) {
+  const dem::Particles& p = e.grains();
+  const dem::GrainRecord& rec = e.record();
+  io::PointCloud c;
+  c.points = p.pos;
+  std::vector<double> id(p.id.begin(), p.id.end()), force(p.size()), contacts(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    force[i] = p.force[i].norm();
+    contacts[i] = rec.contacts[i];
+  }
+  c.add_scalar("id", std::move(id), true);
+  c.add_scalar("radius_m", p.radius);
+  c.add_vector("velocity_m_s", p.vel);
+  c.add_vector("omega_rad_s", p.omega);
+  c.add_scalar("force_N", std::move(force));
+  c.add_scalar("contact_force_N", rec.contact_force_N);
+  c.add_scalar("contacts", std::move(contacts), true);
+  char name[48];
+  std::snprintf(name, sizeof name, "dem_grains_%012llu.vtp", static_cast<unsigned long long>(e.steps()));
+  io::write_stream_atomic(dir / name, [&](std::ostream& out) { io::write_vtp(out, c); });
+  frames_.emplace_back(e.time_s(), name);
+  last_step_ = e.steps();
+  io::write_file_atomic(dir / "dem_grains.pvd", io::pvd_text(frames_));
+}
+
+void VtkSeries::save(ByteWriter& out) const {
+  out.put(std::uint64_t(frames_.size()));
+  for (const auto& [t, name] : frames_) {
+    out.put(t);
+    out.put(name);
+  }
+  out.put(last_step_);
+}
+
+void VtkSeries::load(ByteReader& in) {
+  const auto n = in.get<std::uint64_t>();
+  frames_.clear();
+  for (std::uint64_t k = 0; k < n; ++k) {  // a bad n ends in "truncated data"
+    const auto t = in.get<double>();
+    frames_.emplace_back(t, in.get<std::string>());
+  }
+  in.get(last_step_);
 }
 
 }  // namespace silo::cli

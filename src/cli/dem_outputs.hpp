@@ -1,13 +1,15 @@
 #pragma once
 // What `silo dem` accumulates for its output files while the run goes on:
-// the energy log (dem_energy.csv). It is part of a checkpoint, so that a
-// resumed run writes the same bytes as an uninterrupted one.
+// the energy log (dem_energy.csv) and the list of VTK frames (dem_grains.pvd).
+// Both are part of a checkpoint, so that a resumed run writes the same bytes
+// as an uninterrupted one.
 
-#include <sstream>
+#include <filesystem>
 #include <string>
 
 #include "silo/common/bytes.hpp"
 #include "silo/dem/filling.hpp"
+#include "silo/io/vtk.hpp"
 
 namespace silo::cli {
 
@@ -28,6 +30,24 @@ class EnergyLog {
   double last_error_ = 0.0;
   double last_inserted_ = 0.0;
   std::string text_;
+};
+
+// dem_grains_<step>.vtp, one per frame (id, radius_m, velocity_m_s,
+// omega_rad_s, force_N = |net force|, contact_force_N = sum of |f_c|,
+// contacts), and dem_grains.pvd naming them with their times. Each file is
+// written atomically, the .pvd after its frame, so it names only whole files.
+class VtkSeries {
+ public:
+  // A frame of the engine's grains; its last step must have been a recording step.
+  void write_frame(const std::filesystem::path& dir, const dem::Engine& e);
+  std::uint64_t last_step() const { return last_step_; }
+  std::size_t frames() const { return frames_.size(); }
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
+
+ private:
+  io::PvdFrames frames_;
+  std::uint64_t last_step_ = 0;
 };
 
 }  // namespace silo::cli

@@ -166,20 +166,4 @@ std::string floor_csv(const ForceResult& f) {
   return out;
 }
 
-std::string grains_vtk(const Packing& pk, const ForceResult& f) {
-  std::vector<std::size_t> g;
-  for (std::size_t i = 0; i < pk.size(); ++i)
-    if (pk.is_grain(i)) g.push_back(i);
-  std::string out = "# vtk DataFile Version 3.0\nsilo deposit grains\nASCII\nDATASET POLYDATA\nPOINTS " +
-                    std::to_string(g.size()) + " double\n";
-  for (auto i : g) out += num(pk.x[i]) + " " + num(pk.y[i]) + " " + num(pk.z[i]) + "\n";
-  out += "POINT_DATA " + std::to_string(g.size()) + "\nSCALARS radius_m double 1\nLOOKUP_TABLE default\n";
-  for (auto i : g) out += num(pk.r[i]) + "\n";
-  out += "SCALARS force_N double 1\nLOOKUP_TABLE default\n";
-  for (auto i : g) out += num(f.load[i].norm()) + "\n";
-  out += "SCALARS supports int 1\nLOOKUP_TABLE default\n";
-  for (auto i : g) out += std::to_string(pk.n_support[i]) + "\n";
-  return out;
-}
-
 }  // namespace silo::deposit

@@ -4,6 +4,7 @@ add_library(silo_io
   config.cpp
   output.cpp
   checkpoint.cpp
+  vtk.cpp
   references.cpp
   summary.cpp
   ca_config.cpp

@@ -74,6 +74,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"dem.discharge_at", "start of discharge (s; not implemented yet)"},
       {"dem.checkpoint_every",
        "steps between checkpoints dem_checkpoint_<step>.bin in --out (0 = none, default); silo dem --resume"},
+      {"dem.vtk_every",
+       "steps between VTK frames dem_grains_<step>.vtp + dem_grains.pvd (default 10 output_every with "
+       "output.vtk = true, else none)"},
       {"deposit.grains",
        "grains to drop (default: enough to fill deposit.fill_height at 0.6 solid fraction)"},
       {"deposit.fill", "rain (uniform over the section, default) | point (inlet at fill_x, fill_y)"},

@@ -1,5 +1,6 @@
 #include "silo/io/dem_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "silo/common/error.hpp"
@@ -54,6 +55,9 @@ dem::DemParams read_dem_params(const Config& c) {
   p.output_every = read_int(raw, "dem.output_every", p.output_every);
   p.band_height_m = optional_double(raw, "dem.band_height");
   p.checkpoint_every = read_uint64(raw, "dem.checkpoint_every", p.checkpoint_every);
+  // Frames with output.vtk or a given dem.vtk_every; by default every 10th output step.
+  p.vtk_every =
+      read_uint64(raw, "dem.vtk_every", c.output.vtk ? 10 * std::uint64_t(std::max(1, p.output_every)) : 0);
   try {
     dem::validate(p);
   } catch (const InputError& e) {

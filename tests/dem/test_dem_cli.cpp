@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "../cli/run_silo.hpp"
@@ -27,7 +28,9 @@ std::filesystem::path tiny_config() {
 
 TEST(DemCli, WritesLayersSummaryAndEnergy) {
   const auto out = scratch_dir("dem_out");
-  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string(), "dem");
+  const auto r = run_silo(
+      "dem --quiet --config " + tiny_config().string() + " --out " + out.string() + " --set output.vtk=true",
+      "dem");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = slurp_file(out / "dem_layers.csv");
   EXPECT_EQ(csv.rfind("layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,", 0), 0u);
@@ -39,6 +42,21 @@ TEST(DemCli, WritesLayersSummaryAndEnergy) {
   // At rest the floor and the walls carry the weight (1 %: residual motion).
   EXPECT_NEAR(s["totals"]["balance_error"].get<double>(), 0.0, 0.01);
   EXPECT_GT(s["grain_steps_per_s"].get<double>(), 0.0);
+  // VTK: a frame every 10 output steps (2000 steps) and the final state.
+  const std::string pvd = slurp_file(out / "dem_grains.pvd");
+  const std::uint64_t steps = s["counts"]["steps"];
+  std::size_t frames = 0;
+  for (auto at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1), ++frames) {
+    const auto name = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
+    const std::string vtp = slurp_file(out / name);
+    EXPECT_NE(vtp.find("NumberOfPoints=\"45\""), std::string::npos) << name;
+    EXPECT_NE(vtp.find("</VTKFile>"), std::string::npos) << name;
+  }
+  EXPECT_EQ(frames, steps / 2000 + 1);
+  EXPECT_EQ(s["vtk"]["frames"], frames);
+  char last[48];
+  std::snprintf(last, sizeof last, "dem_grains_%012llu.vtp", static_cast<unsigned long long>(steps));
+  EXPECT_NE(pvd.find(last), std::string::npos);
 }
 
 TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
@@ -72,32 +90,42 @@ nlohmann::json comparable_summary(const std::filesystem::path& dir) {
 
 TEST(DemCli, ResumeFromACheckpointGivesTheSameFilesAsAStraightRun) {
   // The tiny run has 37,500 steps (settled at 0.37 s + the window); its
-  // checkpoints at 15,000 and 30,000 steps. Resuming from the first one (as
-  // after a crash there) must write byte-identical CSVs and the same summary
-  // but for timings; --resume without FILE takes the newest one.
+  // checkpoints at 15,000 and 30,000 steps, VTK frames every 10,000. Resuming
+  // from the first checkpoint (as after a crash there) must write
+  // byte-identical CSVs, VTK frames and .pvd, and the same summary but for
+  // timings; --resume without FILE takes the newest one.
   const auto cfg = tiny_config().string();
   const auto straight = scratch_dir("dem_straight"), ck = scratch_dir("dem_ck");
-  auto r = run_silo("dem --quiet --config " + cfg + " --out " + straight.string(), "dem_straight");
+  const std::string vtk = " --set dem.vtk_every=10000";
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + straight.string() + vtk, "dem_straight");
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --set dem.checkpoint_every=15000",
-               "dem_ck");
+  r = run_silo(
+      "dem --quiet --config " + cfg + " --out " + ck.string() + vtk + " --set dem.checkpoint_every=15000",
+      "dem_ck");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto first = ck / "dem_checkpoint_000000015000.bin";
   ASSERT_TRUE(std::filesystem::exists(first));
   ASSERT_TRUE(std::filesystem::exists(ck / "dem_checkpoint_000000030000.bin"));
-  for (const char* f : {"dem_layers.csv", "dem_energy.csv", "dem_summary.json"})
-    std::filesystem::remove(ck / f);
-  r = run_silo("dem --config " + cfg + " --out " + ck.string() + " --threads 2 --resume " + first.string(),
-               "dem_resume");
+  // What the crashed run wrote after the checkpoint goes (the frame at 10,000 was before it).
+  const std::vector<std::string> files{"dem_layers.csv",
+                                       "dem_energy.csv",
+                                       "dem_grains.pvd",
+                                       "dem_grains_000000020000.vtp",
+                                       "dem_grains_000000030000.vtp",
+                                       "dem_grains_000000037500.vtp"};
+  for (const auto& f : files) ASSERT_TRUE(std::filesystem::remove(ck / f)) << f;
+  std::filesystem::remove(ck / "dem_summary.json");
+  r = run_silo(
+      "dem --config " + cfg + " --out " + ck.string() + vtk + " --threads 2 --resume " + first.string(),
+      "dem_resume");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("dem average"), std::string::npos) << "the progress line: " << r.err;
-  EXPECT_EQ(slurp_file(ck / "dem_layers.csv"), slurp_file(straight / "dem_layers.csv"));
-  EXPECT_EQ(slurp_file(ck / "dem_energy.csv"), slurp_file(straight / "dem_energy.csv"));
+  for (const auto& f : files) EXPECT_TRUE(slurp_file(ck / f) == slurp_file(straight / f)) << f;
   EXPECT_EQ(comparable_summary(ck), comparable_summary(straight));
   const auto s = nlohmann::json::parse(slurp_file(ck / "dem_summary.json"));
   EXPECT_EQ(s["checkpoints"]["resumed_at_step"], 15000);
   // Without FILE: the newest (30,000).
-  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume", "dem_resume2");
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + vtk + " --resume", "dem_resume2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(slurp_file(ck / "dem_summary.json"))["checkpoints"]["resumed_at_step"],
             30000);

@@ -38,6 +38,7 @@ struct DemParams {
   int output_every = 1000;              // steps between energy rows / progress lines / stop tests
   std::optional<double> band_height_m;  // absent: 2 d
   std::uint64_t checkpoint_every = 0;   // steps between checkpoints (0: none)
+  std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none, or 10 output_every with output.vtk)
 };
 
 // Throws InputError naming the dem.* key, the value and the limit.

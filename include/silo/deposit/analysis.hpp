@@ -54,8 +54,4 @@ std::string force_histogram_csv(const ForceResult& f, double width);
 // x_m,y_m,F_z_N per floor contact.
 std::string floor_csv(const ForceResult& f);
 
-// Legacy VTK POLYDATA of the grains: POINTS and point data radius_m,
-// force_N (|load passed on|) and supports.
-std::string grains_vtk(const Packing& pk, const ForceResult& f);
-
 }  // namespace silo::deposit
