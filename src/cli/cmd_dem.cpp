@@ -15,6 +15,7 @@
 #include "report.hpp"
 #include "silo/common/error.hpp"
 #include "silo/dem/filling.hpp"
+#include "silo/dem/repose.hpp"
 #include "silo/io/checkpoint.hpp"
 #include "silo/io/dem_config.hpp"
 #include "silo/io/output.hpp"
@@ -94,7 +95,9 @@ int run_dem(const CommonOptions& opts) {
 
   const std::uint64_t seed = opts.seed.value_or(1);
   const std::string fingerprint = io::config_fingerprint(c.raw, seed, kResumeFree);
+  const dem::Inserter* inserter = built.inserter ? &*built.inserter : nullptr;
   dem::FillState st;
+  if (inserter) st.insert = inserter->start(seed);
   EnergyLog energy(engine.energies());
   VtkSeries vtk;
   std::filesystem::path resumed_from;
@@ -114,8 +117,10 @@ int run_dem(const CommonOptions& opts) {
         double(engine.grains().size()) * double(pr.step - first_step) / std::max(seconds_since(t_run), 1e-9);
     std::fprintf(
         stderr,
-        "\rdem %-7s t = %.4f s  step %llu  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g grain-steps/s ",
-        pr.phase, pr.time_s, static_cast<unsigned long long>(pr.step), pr.kinetic_ratio, pr.unbalanced, rate);
+        "\rdem %-7s t = %.4f s  step %llu  %llu grains  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g "
+        "grain-steps/s ",
+        pr.phase, pr.time_s, static_cast<unsigned long long>(pr.step),
+        static_cast<unsigned long long>(pr.grains), pr.kinetic_ratio, pr.unbalanced, rate);
   };
   hooks.frame_every = p.vtk_every;
   hooks.frame = [&](const dem::Engine& e) { vtk.write_frame(opts.out_dir, e); };
@@ -126,7 +131,7 @@ int run_dem(const CommonOptions& opts) {
                          {fingerprint, e.steps(), e.time_s(), checkpoint_payload(e, fs, energy, vtk)});
     ++checkpoints;
   };
-  dem::run_filling(engine, st, p, d, area, hooks);
+  dem::run_filling(engine, st, p, d, area, hooks, inserter);
   // The final state as the last frame (the last step recorded: a sample).
   if (p.vtk_every != 0 && vtk.last_step() != engine.steps()) vtk.write_frame(opts.out_dir, engine);
   const dem::FillResult& r = st;
@@ -191,6 +196,32 @@ int run_dem(const CommonOptions& opts) {
   s["vtk"] = {{"every_steps", p.vtk_every},
               {"frames", vtk.frames()},
               {"collection", vtk.frames() ? "dem_grains.pvd" : ""}};
+  s["seed"] = seed;
+  s["insertion"] = {{"mode", p.insert}};
+  if (inserter) {
+    s["insertion"].update({{"rate_grains_s", inserter->rate_grains_s()},
+                           {"inserted", r.insert.inserted},
+                           {"deferred", r.insert.deferred},
+                           {"last_batch_s", r.insert.last_insert_s},
+                           {"batch_steps", inserter->batch_steps()},
+                           {"slab_m", inserter->slab_m()}});
+    if (inserter->point()) {
+      const dem::ReposeFit rf = dem::measure_repose(engine.grains(), c.silo.section, inserter->centre(), d);
+      s["repose"] = {
+          {"ok", rf.ok},
+          {"angle_deg", rf.ok ? nlohmann::json(rf.angle_deg) : nlohmann::json()},
+          {"slope", rf.slope},
+          {"apex_height_m", rf.apex_m},
+          {"r2", rf.r2},
+          {"rings", rf.rings},
+          {"fit_from_m", rf.from_m},
+          {"fit_to_m", rf.to_m},
+          {"axis_m", {inserter->centre().x(), inserter->centre().y()}},
+          {"rule",
+           "surface height (highest grain top per ~2 d sector, mean per ring of width d) vs "
+           "distance from the fill axis, least squares from 1.5 d to the toe or 2 d off the wall"}};
+    }
+  }
   s["checkpoints"] = {{"every_steps", p.checkpoint_every},
                       {"written", checkpoints},
                       {"resumed_from", resumed_from.string()},

@@ -10,6 +10,8 @@ add_library(silo_dem
   engine_state.cpp
   params.cpp
   measure.cpp
+  repose.cpp
+  insertion.cpp
   filling.cpp
   fill_state.cpp)
 add_library(silo::dem ALIAS silo_dem)

@@ -16,7 +16,7 @@ void energy_fields(E& e, F&& f) {
 
 template <class S, class F>
 void state_fields(S& st, F&& f) {
-  f(st.stop_time_s), f(st.at_stop.time_s), f(st.at_stop.step), f(st.at_stop.unbalanced);
+  f(st.stop_time_s), f(st.at_stop.time_s), f(st.at_stop.step), f(st.at_stop.unbalanced), f(st.at_stop.grains);
   f(st.at_stop.kinetic_ratio);
   energy_fields(st.at_stop.energies, f);
   f(st.layout.surface_z_m), f(st.layout.band_m), f(st.layout.bands), f(st.layout.packing_bulk);
@@ -33,6 +33,7 @@ void FillState::save(ByteWriter& out) const {
   out.put(static_cast<std::uint8_t>(phase));
   out.put(static_cast<std::uint8_t>(stop));
   state_fields(*this, [&](const auto& v) { out.put(v); });
+  insert.save(out);
 }
 
 void FillState::load(ByteReader& in) {
@@ -45,6 +46,7 @@ void FillState::load(ByteReader& in) {
   phase = static_cast<FillPhase>(ph);
   stop = static_cast<StopReason>(sr);
   state_fields(*this, [&](auto& v) { in.get(v); });
+  insert.load(in);
   at_stop.phase = "settle";  // the stop is always taken in the settle phase
 }
 

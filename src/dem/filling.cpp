@@ -25,6 +25,7 @@ Progress progress(const Engine& e, const char* phase, double d_m) {
   const auto& p = e.grains();
   for (std::size_t i = 0; i < p.size(); ++i) mgd += p.mass[i] * e.setup().gravity.norm() * d_m;
   pr.kinetic_ratio = mgd > 0 ? pr.energies.kinetic_J / mgd : 0.0;
+  pr.grains = p.size();
   return pr;
 }
 
@@ -81,6 +82,8 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   s.law = make_contact_law(p.contact, p.law, grain, wall);
   const double t_c = contact_time_s(s.law, p.law);
   s.dt_s = resolve_time_step(p, t_c);
+  s.max_radius_m = r;
+  s.grid_grains = p.grains;
   s.walls = make_walls(silo.section, silo.height_m);
   s.skin_m = p.skin_m.value_or(0.5 * d_m);
   s.damping_1_s = p.damping_1_s;
@@ -88,8 +91,12 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   s.domain_min = Vec3(lo.x() - d_m, lo.y() - d_m, -d_m);
   s.domain_max = Vec3(hi.x() + d_m, hi.y() + d_m, silo.height_m + 2 * d_m);
   const double dt = s.dt_s;
-  Particles grains = lattice_grains(silo.section, silo.height_m, d_m, rho_kg_m3, p);
-  return SiloEngine{Engine(std::move(s), std::move(grains)), t_c, dt};
+  if (p.insert == "lattice") {
+    Particles grains = lattice_grains(silo.section, silo.height_m, d_m, rho_kg_m3, p);
+    return SiloEngine{Engine(std::move(s), std::move(grains)), t_c, dt, std::nullopt};
+  }
+  Inserter ins(silo.section, silo.height_m, d_m, rho_kg_m3, dt, p);
+  return SiloEngine{Engine(std::move(s), Particles{}), t_c, dt, std::move(ins)};
 }
 
 namespace {
@@ -97,16 +104,18 @@ namespace {
 // One settle step; on output steps the stop test; at the stop the band
 // layout and the averaging window.
 void settle_iteration(Engine& e, FillState& st, const DemParams& p, double d_m, double area_m2, bool record,
-                      const FillHooks& h) {
+                      const FillHooks& h, const Inserter* ins) {
   const auto every = static_cast<std::uint64_t>(p.output_every);
   const double dt = e.setup().dt_s;
   const bool out = (e.steps() + 1) % every == 0;
+  if (ins) ins->before_step(e, st.insert);
   e.step(out || record);
   bool stop = false;
   if (out) {
     st.at_stop = progress(e, "settle", d_m);
     if (h.output) h.output(st.at_stop);
-    if (e.time_s() >= p.settle_time_s && st.at_stop.unbalanced < p.settle_unbalanced &&
+    const bool all_in = !ins || ins->done(st.insert);
+    if (all_in && e.time_s() >= p.settle_time_s && st.at_stop.unbalanced < p.settle_unbalanced &&
         st.at_stop.kinetic_ratio < p.settle_kinetic) {
       st.stop = StopReason::settled;
       stop = true;
@@ -143,15 +152,15 @@ void average_iteration(Engine& e, FillState& st, const DemParams& p, double d_m,
 
 }  // namespace
 
-void run_filling(Engine& e, FillState& st, const DemParams& p, double d_m, double area_m2,
-                 const FillHooks& h) {
+void run_filling(Engine& e, FillState& st, const DemParams& p, double d_m, double area_m2, const FillHooks& h,
+                 const Inserter* ins) {
   const std::uint64_t frame_every = h.frame ? h.frame_every : 0;
   const std::uint64_t ck_every = h.checkpoint ? h.checkpoint_every : 0;
   while (st.phase != FillPhase::done) {
     const std::uint64_t before = e.steps();
     const bool frame = frame_every != 0 && (before + 1) % frame_every == 0;
     if (st.phase == FillPhase::settle)
-      settle_iteration(e, st, p, d_m, area_m2, frame, h);
+      settle_iteration(e, st, p, d_m, area_m2, frame, h, ins);
     else
       average_iteration(e, st, p, d_m, frame, h);
     if (frame) h.frame(e);

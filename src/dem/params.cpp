@@ -34,7 +34,18 @@ void validate(const DemParams& p) {
   require(p.wall_friction >= 0, "dem.wall_friction", p.wall_friction, "must be >= 0");
   require(p.damping_1_s >= 0, "dem.damping", p.damping_1_s, "must be >= 0 (1/s)");
   require(p.grains >= 1 && p.grains <= 50000000, "dem.grains", double(p.grains), "must be in [1, 5e7]");
-  if (p.insert != "lattice") throw InputError("dem.insert = " + p.insert + ": only lattice is implemented");
+  if (p.insert != "lattice" && p.insert != "rain" && p.insert != "point")
+    throw InputError("dem.insert = " + p.insert + ": expected lattice|rain|point");
+  if (p.insert != "lattice" && p.rate_grains_s.has_value() == p.mass_rate_kg_s.has_value())
+    throw InputError("dem.insert = " + p.insert +
+                     ": give one of dem.rate (grains/s) or dem.mass_rate (kg/s)");
+  if (p.rate_grains_s)
+    require(*p.rate_grains_s > 0, "dem.rate", *p.rate_grains_s, "must be positive (grains/s)");
+  if (p.mass_rate_kg_s)
+    require(*p.mass_rate_kg_s > 0, "dem.mass_rate", *p.mass_rate_kg_s, "must be positive (kg/s)");
+  if (p.inlet_diameter_m)
+    require(*p.inlet_diameter_m > 0, "dem.inlet_diameter", *p.inlet_diameter_m, "must be positive (m)");
+  require(p.insert_speed_m_s >= 0, "dem.insert_speed", p.insert_speed_m_s, "must be >= 0 (m/s, downward)");
   require(p.lattice_spacing_d >= 1.0, "dem.lattice_spacing", p.lattice_spacing_d,
           "must be >= 1 (grain diameters; the lattice must not overlap)");
   require(p.initial_speed_m_s >= 0, "dem.initial_speed", p.initial_speed_m_s, "must be >= 0 (m/s)");

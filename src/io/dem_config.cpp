@@ -43,6 +43,13 @@ dem::DemParams read_dem_params(const Config& c) {
   p.grains = read_uint64(raw, "dem.grains", p.grains);
   p.insert = read_word(raw, "dem.insert", p.insert);
   p.lattice_spacing_d = read_double(raw, "dem.lattice_spacing", p.lattice_spacing_d);
+  p.rate_grains_s = optional_double(raw, "dem.rate");
+  p.mass_rate_kg_s = optional_double(raw, "dem.mass_rate");
+  p.fill_x_m = optional_double(raw, "dem.fill_x");
+  p.fill_y_m = optional_double(raw, "dem.fill_y");
+  p.inlet_diameter_m = optional_double(raw, "dem.inlet_diameter");
+  p.insert_height_m = optional_double(raw, "dem.insert_height");
+  p.insert_speed_m_s = read_double(raw, "dem.insert_speed", p.insert_speed_m_s);
   p.initial_speed_m_s = read_double(raw, "dem.initial_speed", p.initial_speed_m_s);
   p.dt_s = optional_double(raw, "dem.dt");
   p.skin_m = optional_double(raw, "dem.skin");

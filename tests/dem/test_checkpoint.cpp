@@ -46,52 +46,66 @@ std::string state_bytes(const Engine& e, const FillState& st) {
   return w.bytes();
 }
 
-TEST(Checkpoint, ResumedRunIsBitIdenticalToTheStraightRun) {
-  // Straight: the whole run, saving the state at the checkpoints of steps 2100
-  // (in the settle phase) and 4200 (in the averaging window). Resumed: a new
-  // engine built from the same set-up, loaded with a saved state and run to
-  // the end on 2 threads. Every array of the final states (positions,
-  // velocities, spins, forces, contact histories, lists, records, energy
-  // accumulators, band sums) must agree byte for byte.
-  const DemParams p = small_params();
+// Runs p straight through, saving the state at every checkpoint; then, for
+// each checkpoint, a new engine built from the same set-up is loaded with it
+// and run to the end on 2 threads. Every array of the final states
+// (positions, velocities, spins, forces, contact histories, lists, records,
+// energy accumulators, band sums, insertion RNG) must agree byte for byte.
+// Returns the phases the checkpoints were taken in.
+std::vector<FillPhase> expect_resume_identical(const DemParams& p, std::uint64_t every) {
   const double d = 2 * kRadius, area = std::pow(6 * d, 2);
   omp_set_num_threads(1);
   SiloEngine a = small_silo(p);
+  const Inserter* ins_a = a.inserter ? &*a.inserter : nullptr;
   FillState st_a;
+  if (ins_a) st_a.insert = ins_a->start(3);
   std::vector<std::string> saved;
+  std::vector<FillPhase> phases;
   FillHooks h;
-  h.checkpoint_every = 2100;
-  h.checkpoint = [&](const Engine& e, const FillState& st) { saved.push_back(state_bytes(e, st)); };
-  run_filling(a.engine, st_a, p, d, area, h);
-  ASSERT_EQ(saved.size(), 2u);
+  h.checkpoint_every = every;
+  h.checkpoint = [&](const Engine& e, const FillState& st) {
+    saved.push_back(state_bytes(e, st));
+    phases.push_back(st.phase);
+  };
+  run_filling(a.engine, st_a, p, d, area, h, ins_a);
   EXPECT_GT(a.engine.lists().builds, 2u);
   const std::string straight = state_bytes(a.engine, st_a);
+  omp_set_num_threads(2);
   for (const std::string& ck : saved) {
-    omp_set_num_threads(2);
     SiloEngine b = small_silo(p);
     FillState st_b;
     ByteReader r(ck);
     b.engine.load_state(r);
     st_b.load(r);
     EXPECT_TRUE(r.at_end());
-    run_filling(b.engine, st_b, p, d, area, FillHooks{});
+    run_filling(b.engine, st_b, p, d, area, FillHooks{}, b.inserter ? &*b.inserter : nullptr);
     const std::string resumed = state_bytes(b.engine, st_b);
-    ASSERT_EQ(resumed.size(), straight.size());
+    EXPECT_EQ(resumed.size(), straight.size());
     EXPECT_TRUE(resumed == straight);
-    EXPECT_EQ(st_b.sums.samples, st_a.sums.samples);
   }
   omp_set_num_threads(1);
-  // The second checkpoint lies in the averaging window, the first before it.
-  FillState first;
-  SiloEngine c = small_silo(p);
-  ByteReader r0(saved[0]);
-  c.engine.load_state(r0);
-  first.load(r0);
-  EXPECT_EQ(first.phase, FillPhase::settle);
-  ByteReader r1(saved[1]);
-  c.engine.load_state(r1);
-  first.load(r1);
-  EXPECT_EQ(first.phase, FillPhase::average);
+  return phases;
+}
+
+TEST(Checkpoint, ResumedRunIsBitIdenticalToTheStraightRun) {
+  // Lattice fill, checkpoints at 2100 (settle phase) and 4200 steps (in the
+  // averaging window).
+  const auto phases = expect_resume_identical(small_params(), 2100);
+  EXPECT_EQ(phases, (std::vector<FillPhase>{FillPhase::settle, FillPhase::average}));
+}
+
+TEST(Checkpoint, ResumeDuringRainIsBitIdentical) {
+  // 150 grains rained in at 1000/s: insertion runs to 0.15 s; the checkpoints
+  // at 5000 and 10,000 steps fall into it (the RNG state and the count must
+  // carry over), the one at 15,000 after it.
+  DemParams p = small_params();
+  p.insert = "rain";
+  p.rate_grains_s = 1000;
+  p.insert_speed_m_s = 0.5;
+  p.settle_time_s = 0.17;
+  p.max_time_s = 0.18;
+  const auto phases = expect_resume_identical(p, 5000);
+  EXPECT_EQ(phases.size(), 3u);
 }
 
 TEST(Checkpoint, TruncatedStateIsRefused) {

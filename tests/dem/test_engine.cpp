@@ -166,7 +166,7 @@ std::vector<double> run_column(int threads) {
   SiloEngine built = make_silo_engine(g, 2 * kRadius, kDensity, p);
   EngineSetup s = built.engine.setup();
   s.parallel_min = 1;
-  SiloEngine se{Engine(s, built.engine.grains()), built.t_contact_s, built.dt_s};
+  SiloEngine se{Engine(s, built.engine.grains()), built.t_contact_s, built.dt_s, std::nullopt};
   for (int k = 0; k < 1500; ++k) se.engine.step(k % 500 == 0);
   se.engine.step(true);
   std::uint32_t contacts = 0;

@@ -17,9 +17,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "silo/dem/engine.hpp"
+#include "silo/dem/insertion.hpp"
 #include "silo/dem/measure.hpp"
 #include "silo/dem/params.hpp"
 #include "silo/geometry/silo_geometry.hpp"
@@ -35,10 +37,12 @@ struct SiloEngine {
   Engine engine;
   double t_contact_s = 0.0;
   double dt_s = 0.0;
+  std::optional<Inserter> inserter;  // insert = rain | point (the engine starts empty)
 };
 
-// Law, walls, grid and the lattice for one silo and grain (d, rho). Throws
-// InputError for a hopper (not modelled yet), bad parameters or a too large dt.
+// Law, walls, grid and the lattice (or the inserter) for one silo and grain
+// (d, rho). Throws InputError for a hopper (not modelled yet), bad parameters
+// or a too large dt.
 SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
                             const DemParams& p);
 
@@ -52,6 +56,7 @@ struct Progress {
   Energies energies;
   double unbalanced = 0.0;     // unbalanced-force ratio
   double kinetic_ratio = 0.0;  // E_kin / (N m g d)
+  std::uint64_t grains = 0;
 };
 
 enum class FillPhase : std::uint8_t { settle, average, done };
@@ -68,6 +73,7 @@ struct FillState {
   BandSums sums;
   std::uint64_t window_steps = 0;  // length of the averaging window (steps)
   std::uint64_t window_done = 0;   // steps of it already run
+  InsertState insert;              // rain / point insertion
 
   void save(ByteWriter& out) const;
   void load(ByteReader& in);  // throws InputError on bad data
@@ -88,9 +94,11 @@ struct FillHooks {
 };
 
 // Runs the stop rule and the averaging window from `state` (a fresh FillState
-// or one loaded from a checkpoint together with the engine) to the end.
+// or one loaded from a checkpoint together with the engine) to the end. With
+// an inserter, grains are inserted before the steps of the settle phase, and
+// the run is "settled" only once all are in.
 void run_filling(Engine& engine, FillState& state, const DemParams& p, double d_m, double area_m2,
-                 const FillHooks& hooks);
+                 const FillHooks& hooks, const Inserter* inserter = nullptr);
 // The same from the start, with only an output observer.
 FillResult run_filling(Engine& engine, const DemParams& p, double d_m, double area_m2,
                        const std::function<void(const Progress&)>& observe);
