@@ -161,6 +161,7 @@ int run_dem(const CommonOptions& opts) {
               {"restitution", p.law.restitution},
               {"friction", p.friction},
               {"wall_friction", p.wall_friction},
+              {"rolling_friction", p.rolling_friction},
               {"damping_1_s", p.damping_1_s},
               {"dt_s", engine.setup().dt_s},
               {"t_contact_s", built.t_contact_s},

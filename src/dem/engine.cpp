@@ -151,12 +151,20 @@ void Engine::pair_pass(const Law& law) {
           const ContactForce cf = contact_force<Law>(law.grain, delta, nrm, v_rel, dt, lists_.xi[e]);
           const Vec3 nxt = nrm.cross(cf.f_tangential);
           lists_.force[e] = cf.force;
-          lists_.n_cross_ft[e] = nxt;
+          lists_.partner_torque[e] = -(arm_j * nxt);
           lists_.half_overlap[e] = 0.5 * delta;
           f += cf.force;
           t -= arm_i * nxt;
           d_n += cf.d_normal;
           d_t += cf.d_tangential;
+          if (law.grain.mu_roll > 0.0) {
+            const Vec3 w = p_.omega[i] - p_.omega[j];
+            const Vec3 t_r = rolling_torque(law.grain.mu_roll, cf.f_normal, law.grain.r_eff_m, w, nrm, dt,
+                                            p_.inv_inertia[i] + p_.inv_inertia[j]);
+            t += t_r;
+            lists_.partner_torque[e] -= t_r;
+            d_t -= t_r.dot(w) * dt;
+          }
           if constexpr (Record) {
             add_moment(rec_.moment[i], cf.force, -arm_i * nrm);
             rec_.elastic_J[i] += cf.e_elastic;
@@ -173,8 +181,8 @@ void Engine::pair_pass(const Law& law) {
 }
 
 // Pass 2, per grain in a fixed order (parallel over grains): the pairs that
-// name it as partner (-force; torque -(r - delta/2) n x F_t on both grains of
-// a pair), then its wall contacts.
+// name it as partner (-force and the torque the pair pass left for it), then
+// its wall contacts.
 template <class Law, bool Record>
 void Engine::gather(const Law& law) {
   const double dt = s_.dt_s;
@@ -189,7 +197,7 @@ void Engine::gather(const Law& law) {
           if (h < 0.0) continue;
           const double arm = p_.radius[i] - h;
           f -= lists_.force[e];
-          t -= arm * lists_.n_cross_ft[e];
+          t += lists_.partner_torque[e];
           if constexpr (Record) {
             // The row grain of e; the contact point lies at distance arm towards it.
             const auto a = static_cast<std::size_t>(
@@ -215,6 +223,12 @@ void Engine::gather(const Law& law) {
           t -= arm * nrm.cross(cf.f_tangential);
           p_.diss_normal[i] += cf.d_normal;
           p_.diss_tangential[i] += cf.d_tangential;
+          if (law.wall.mu_roll > 0.0) {
+            const Vec3 t_r = rolling_torque(law.wall.mu_roll, cf.f_normal, law.wall.r_eff_m, p_.omega[i], nrm,
+                                            dt, p_.inv_inertia[i]);
+            t += t_r;
+            p_.diss_tangential[i] -= t_r.dot(p_.omega[i]) * dt;
+          }
           lists_.wall_force[e] = cf.force;
           lists_.wall_point[e] = w.point;
           if constexpr (Record) {

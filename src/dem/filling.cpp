@@ -78,6 +78,7 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   wall.r_eff_m = r;
   wall.m_eff_kg = m;
   wall.mu = p.wall_friction;
+  grain.mu_roll = wall.mu_roll = p.rolling_friction;
   EngineSetup s;
   s.law = make_contact_law(p.contact, p.law, grain, wall);
   const double t_c = contact_time_s(s.law, p.law);

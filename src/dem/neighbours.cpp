@@ -178,7 +178,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
       },
       parallel_min);
   l.force.assign(l.offset[n], Vec3::Zero());
-  l.n_cross_ft.assign(l.offset[n], Vec3::Zero());
+  l.partner_torque.assign(l.offset[n], Vec3::Zero());
   l.half_overlap.assign(l.offset[n], -1.0);
 
   // Reverse index: for each grain, the entries of other rows that name it,

@@ -32,6 +32,7 @@ void validate(const DemParams& p) {
   require(p.law.cohesion_Pa >= 0, "dem.cohesion", p.law.cohesion_Pa, "must be >= 0 (Pa)");
   require(p.friction >= 0, "dem.friction", p.friction, "must be >= 0");
   require(p.wall_friction >= 0, "dem.wall_friction", p.wall_friction, "must be >= 0");
+  require(p.rolling_friction >= 0, "dem.rolling_friction", p.rolling_friction, "must be >= 0");
   require(p.damping_1_s >= 0, "dem.damping", p.damping_1_s, "must be >= 0 (1/s)");
   require(p.grains >= 1 && p.grains <= 50000000, "dem.grains", double(p.grains), "must be in [1, 5e7]");
   if (p.insert != "lattice" && p.insert != "rain" && p.insert != "point")

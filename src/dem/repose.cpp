@@ -30,18 +30,26 @@ ReposeFit measure_repose(const Particles& p, const geometry::SiloSection& sectio
     double& t = top[std::size_t(start[std::size_t(k)] + s)];
     t = std::max(t, p.pos[i].z() + p.radius[i]);
   }
-  std::vector<double> x, y;
-  for (int k = 0; k < rings; ++k) {
-    const double rho_c = (k + 0.5) * d_m;
+  // The toe: the outermost ring (short of the wall band) at least half
+  // occupied. Inside it an empty sector is bare floor, height 0 (a heap of
+  // frictionless grains has holes where the stream hits the floor).
+  const double rho_max = rho_wall - 2 * d_m;
+  int toe = -1;
+  for (int k = 0; k < rings && (k + 0.5) * d_m <= rho_max; ++k) {
     int filled = 0;
+    for (int s = start[std::size_t(k)]; s < start[std::size_t(k) + 1]; ++s)
+      filled += top[std::size_t(s)] >= 0;
+    if (2 * filled >= start[std::size_t(k) + 1] - start[std::size_t(k)]) toe = k;
+  }
+  std::vector<double> x, y;
+  for (int k = 0; k <= toe; ++k) {
+    const double rho_c = (k + 0.5) * d_m;
+    if (rho_c < 1.5 * d_m) continue;
     double sum = 0.0;
     for (int s = start[std::size_t(k)]; s < start[std::size_t(k) + 1]; ++s)
-      if (top[std::size_t(s)] >= 0) ++filled, sum += top[std::size_t(s)];
-    const int m = start[std::size_t(k) + 1] - start[std::size_t(k)];
-    if (2 * filled < m) break;  // the toe
-    if (rho_c < 1.5 * d_m || rho_c > rho_wall - 2 * d_m) continue;
+      sum += std::max(0.0, top[std::size_t(s)]);
     x.push_back(rho_c);
-    y.push_back(sum / filled);
+    y.push_back(sum / (start[std::size_t(k) + 1] - start[std::size_t(k)]));
   }
   fit.rings = static_cast<int>(x.size());
   if (fit.rings < 3) return fit;

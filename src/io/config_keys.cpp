@@ -55,6 +55,8 @@ const std::vector<KeyInfo>& known_keys() {
        "v_c of the Hooke stiffness and the Hertz contact time (m/s, default 1)"},
       {"dem.friction", "grain-grain Coulomb coefficient (default tan(material.friction_angle))"},
       {"dem.wall_friction", "grain-wall Coulomb coefficient (default tan(material.wall_friction_angle))"},
+      {"dem.rolling_friction",
+       "rolling resistance mu_r, constant torque mu_r |F_n| r* against rolling (default 0: free rolling)"},
       {"dem.cohesion", "cohesion energy density k_c (Pa, default 0)"},
       {"dem.damping", "global viscous damping rate (1/s, default 0)"},
       {"dem.grains", "number of grains (default 2000)"},

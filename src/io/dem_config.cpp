@@ -39,6 +39,7 @@ dem::DemParams read_dem_params(const Config& c) {
   p.law.cohesion_Pa = read_double(raw, "dem.cohesion", p.law.cohesion_Pa);
   p.friction = read_double(raw, "dem.friction", c.material.mu());
   p.wall_friction = read_double(raw, "dem.wall_friction", c.material.mu_w());
+  p.rolling_friction = read_double(raw, "dem.rolling_friction", p.rolling_friction);
   p.damping_1_s = read_double(raw, "dem.damping", p.damping_1_s);
   p.grains = read_uint64(raw, "dem.grains", p.grains);
   p.insert = read_word(raw, "dem.insert", p.insert);

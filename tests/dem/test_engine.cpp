@@ -156,13 +156,14 @@ std::vector<double> state_bytes(const Engine& e) {
   return out;
 }
 
-std::vector<double> run_column(int threads) {
+std::vector<double> run_column(int threads, double mu_roll = 0.0) {
   omp_set_num_threads(threads);
   // 150 grains in 6 layers of 5 x 5 with parallel_min = 1, so every loop runs
   // on the OpenMP team: within 1500 steps the lattice's random velocities
   // close grain-grain contacts (and the lists are rebuilt).
   geometry::SiloGeometry g{geometry::make_square(6 * 2 * kRadius), 0.045};
   DemParams p = column_params(150);
+  p.rolling_friction = mu_roll;
   SiloEngine built = make_silo_engine(g, 2 * kRadius, kDensity, p);
   EngineSetup s = built.engine.setup();
   s.parallel_min = 1;
@@ -185,6 +186,12 @@ TEST(Engine, DeterministicRunToRunAndAcrossThreadCounts) {
   ASSERT_EQ(a.size(), c.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+  // Rolling resistance adds a torque per pair, left for the partner in the
+  // entry like the tangential one: still bit-identical, and it does act.
+  const auto r1 = run_column(1, 0.2);
+  const auto r2 = run_column(2, 0.2);
+  EXPECT_EQ(std::memcmp(r1.data(), r2.data(), r1.size() * sizeof(double)), 0);
+  EXPECT_NE(std::memcmp(r1.data(), a.data(), a.size() * sizeof(double)), 0);
 }
 
 // Two grains stacked on the floor, both nudged sideways slowly enough to stick:

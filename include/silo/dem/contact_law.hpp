@@ -17,6 +17,7 @@
 //   Y* = E / (2 (1 - nu^2)),  G* = E / (4 (2 - nu)(1 + nu))   (same material)
 //   r* = r_i r_j / (r_i + r_j) (r_i for a wall), m* likewise (m_i for a wall)
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -47,6 +48,7 @@ struct PairConstants {
   double k_t = 0.0;         // Hooke: N/m.   Hertz: coefficient of sqrt(delta)
   double gamma_t = 0.0;     // Hooke: kg/s.  Hertz: coefficient of delta^(1/4)
   double k_cohesion = 0.0;  // cohesive force per overlap, N/m: 2 pi r* k_c
+  double mu_roll = 0.0;     // rolling friction coefficient mu_r (0: spheres roll freely)
 };
 
 // Stiffness and damping at a given overlap, returned by a law's normal slot.
@@ -145,6 +147,25 @@ template <class Law>
   // Work absorbed by the tangential force minus the change of spring energy.
   out.d_tangential = -out.f_tangential.dot(v_t) * dt - (e_t_after - e_t_before);
   return out;
+}
+
+// Rolling resistance, constant directional torque (Zhou et al., Physica A
+// 269 (1999) 536, model A; LIGGGHTS `rolling_friction cdt`):
+//   T_r = -mu_r |F_n| r* w_r / |w_r|,  w_r = (w_i - w_j) less its component along n
+// (rolling, not twisting), the torque on the grain; the partner gets -T_r.
+// |T_r| is capped at |w_r| / (dt (1/I_i + 1/I_j)), which stops w_r within a
+// step but cannot reverse it: without the cap the constant torque flips sign
+// every step once the pair has stopped rolling. Without it, spheres on a
+// flat floor roll away and form no heap (issue 5's angle of repose).
+// `inv_inertia_sum` = 1/I_i + 1/I_j (1/I_i for a wall). Dissipates
+// -T_r . w_r dt >= 0 per step.
+[[gnu::always_inline]] inline Vec3 rolling_torque(double mu_r, double f_normal, double r_eff, const Vec3& w,
+                                                  const Vec3& n, double dt, double inv_inertia_sum) {
+  const Vec3 w_r = w - w.dot(n) * n;
+  const double speed = w_r.norm();
+  if (speed == 0.0) return Vec3::Zero();
+  const double cap = speed / (dt * inv_inertia_sum);
+  return -(std::min(mu_r * std::abs(f_normal) * r_eff, cap) / speed) * w_r;
 }
 
 // One row per contact keyword (STYLE §5): `dem.contact = hooke|hertz`.

@@ -48,7 +48,7 @@ struct NeighbourLists {
   std::vector<Vec3> xi;                // tangential history, m, from the row grain to the partner
   // Per-entry result of the last force stage (pair pass -> gather pass).
   std::vector<Vec3> force;                // force on the row grain, N (the partner gets -force)
-  std::vector<Vec3> n_cross_ft;           // n x F_t, N (torque = -(r - delta/2) n x F_t on both)
+  std::vector<Vec3> partner_torque;       // torque on the partner, N m: -(r_j - delta/2) n x F_t - T_roll
   std::vector<double> half_overlap;       // delta/2, m; negative = not touching
   std::vector<std::uint32_t> rev_offset;  // CSR by grain slot: entries naming the grain as partner
   std::vector<std::uint32_t> rev_entry;
@@ -66,7 +66,7 @@ struct NeighbourLists {
 template <class L, class F>
 requires std::same_as<std::remove_const_t<L>, NeighbourLists>
 void for_each_array(L& l, F&& f) {
-  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.n_cross_ft), f(l.half_overlap), f(l.rev_offset);
+  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.partner_torque), f(l.half_overlap), f(l.rev_offset);
   f(l.rev_entry), f(l.wall_offset), f(l.wall_facet), f(l.wall_xi), f(l.wall_force), f(l.wall_point);
   f(l.pos_at_build);
 }

@@ -23,6 +23,7 @@ struct DemParams {
   LawInputs law;                  // E (Pa), nu, e, v_c (m/s), cohesion (Pa)
   double friction = 0.5;          // grain-grain Coulomb coefficient
   double wall_friction = 0.5;     // grain-wall
+  double rolling_friction = 0.0;  // rolling resistance mu_r (contact_law.hpp), grain-grain and grain-wall
   double damping_1_s = 0.0;       // global viscous damping rate c (1/s)
   std::uint64_t grains = 2000;
   std::string insert = "lattice";   // lattice | rain (over the section) | point (an inlet: a heap)

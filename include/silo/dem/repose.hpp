@@ -4,12 +4,11 @@
 // Surface height vs distance rho from the vertical axis through the apex
 // (the fill point): rings of width d around the axis, each cut into sectors
 // of about 2 d of arc; a sector's surface is the highest grain top (z + r) in
-// it, a ring's the mean over its sectors that hold a grain. Fitted by least
-// squares, h(rho) = h_0 - tan(alpha) rho, over the rings that
-//  * start at rho = 1.5 d (the rounded cap at the apex is not the slope),
-//  * end 2 d before the nearest wall (grains lean on the wall there), and
-//  * are at least half occupied, going outward: the first ring that is not
-//    ends the heap (its toe).
+// it, or 0 (bare floor) if it holds none; a ring's surface is the mean over
+// its sectors. Fitted by least squares, h(rho) = h_0 - tan(alpha) rho, over
+// the rings from rho = 1.5 d (the rounded cap at the apex is not the slope)
+// to the toe: the outermost ring at least half occupied, and at most 2 d
+// before the nearest wall (grains lean on the wall there).
 // alpha = atan(-slope) in degrees; fewer than 3 rings give ok = false.
 
 #include "silo/common/vec.hpp"
