@@ -166,5 +166,32 @@ TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
   EXPECT_NE(r.err.find("junk.bin: not a silo checkpoint"), std::string::npos) << r.err;
 }
 
+TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {
+  // configs/dem_heap.ini, shortened to 100 grains: the summary carries the
+  // insertion and the repose fit (its value is tested in test_repose.cpp).
+  const std::string cfg = std::string(SILO_SOURCE_DIR) + "/configs/dem_heap.ini";
+  const auto out = scratch_dir("dem_heap");
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + out.string() +
+                        " --set dem.grains=100 --set dem.settle_time=0.3 --set dem.max_time=0.35",
+                    "dem_heap");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_EQ(s["insertion"]["mode"], "point");
+  EXPECT_EQ(s["insertion"]["inserted"], 100);
+  EXPECT_EQ(s["counts"]["grains"], 100);
+  EXPECT_TRUE(s["repose"]["ok"].get<bool>());
+  EXPECT_GT(s["repose"]["angle_deg"].get<double>(), 0.0);
+  r = run_silo("dem --config " + cfg + " --out " + out.string() + " --set dem.rate=1e5", "dem_rate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.rate = 1e+05 grains/s: more than the inlet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(--set)"), std::string::npos) << r.err;
+  r = run_silo("dem --config " + tiny_config().string() + " --out " + out.string() + " --set dem.insert=rain",
+               "dem_norate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.insert = rain: give one of dem.rate (grains/s) or dem.mass_rate (kg/s)"),
+            std::string::npos)
+      << r.err;
+}
+
 }  // namespace
 }  // namespace silo
