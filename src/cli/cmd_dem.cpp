@@ -141,7 +141,9 @@ int run_dem(const CommonOptions& opts) {
   if (!opts.quiet) std::fprintf(stderr, "\n");
 
   LayerProfile profile = dem::band_profile(r.sums, r.layout, area, perimeter);
-  const auto ref = io::make_reference_setup(c, r.layout.packing_bulk);
+  // A bed that has not settled (a short run) may have no bulk slab to measure.
+  const double phi_ref = r.layout.packing_bulk > 0 ? r.layout.packing_bulk : c.reference.packing_fraction;
+  const auto ref = io::make_reference_setup(c, phi_ref);
   io::add_reference_columns(profile, ref);
   std::vector<double> z, ph;
   for (const auto& row : profile.rows) {
@@ -188,6 +190,7 @@ int run_dem(const CommonOptions& opts) {
       {"mobilised_wall_friction",
        r.sums.wall_normal_N_total > 0 ? r.sums.wall_vertical_N_total / r.sums.wall_normal_N_total : 0.0}};
   s["packing"] = {{"bulk", r.layout.packing_bulk},
+                  {"references", phi_ref},
                   {"surface_height_m", r.layout.surface_z_m},
                   {"rule", "H_fill = V_solid / (A phi_bulk), phi_bulk over 0.2..0.8 of the top height"}};
   s["energy"] = {{"inserted_J", energy.last_inserted_J()},

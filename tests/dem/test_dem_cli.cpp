@@ -59,6 +59,21 @@ TEST(DemCli, WritesLayersSummaryAndEnergy) {
   EXPECT_NE(pvd.find(last), std::string::npos);
 }
 
+TEST(DemCli, AnUnsettledBedStillGetsItsReferences) {
+  // One lattice layer under the rim, stopped while it falls: there is no bulk
+  // slab to measure the packing in, so the references take
+  // reference.packing_fraction (0.6) and say so.
+  const auto out = scratch_dir("dem_short");
+  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() +
+                              " --set dem.grains=9 --set dem.max_time=0.002 --set dem.settle_time=0.002",
+                          "dem_short");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_EQ(s["stop"]["reason"], "time_limit");
+  EXPECT_EQ(s["packing"]["bulk"], 0.0);
+  EXPECT_EQ(s["packing"]["references"], 0.6);
+}
+
 TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
   const auto cfg = tiny_config().string();
   const auto out = scratch_dir("dem_bad").string();
