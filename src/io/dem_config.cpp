@@ -1,5 +1,6 @@
 #include "silo/io/dem_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "silo/common/error.hpp"
@@ -26,8 +27,8 @@ InputError with_origin(const RawConfig& raw, const InputError& e) {
 
 dem::DemParams read_dem_params(const Config& c) {
   const RawConfig& raw = c.raw;
-  for (const char* key : {"dem.discharge_at", "dem.checkpoint_every"})
-    if (has_key(raw, key)) throw InputError(describe(raw, key) + ": not implemented yet in the DEM core");
+  if (has_key(raw, "dem.discharge_at"))
+    throw InputError(describe(raw, "dem.discharge_at") + ": not implemented yet in the DEM core");
   dem::DemParams p;
   p.contact = read_word(raw, "dem.contact", p.contact);
   p.law.youngs_modulus_Pa = read_double(raw, "dem.youngs_modulus", p.law.youngs_modulus_Pa);
@@ -38,10 +39,18 @@ dem::DemParams read_dem_params(const Config& c) {
   p.law.cohesion_Pa = read_double(raw, "dem.cohesion", p.law.cohesion_Pa);
   p.friction = read_double(raw, "dem.friction", c.material.mu());
   p.wall_friction = read_double(raw, "dem.wall_friction", c.material.mu_w());
+  p.rolling_friction = read_double(raw, "dem.rolling_friction", p.rolling_friction);
   p.damping_1_s = read_double(raw, "dem.damping", p.damping_1_s);
   p.grains = read_uint64(raw, "dem.grains", p.grains);
   p.insert = read_word(raw, "dem.insert", p.insert);
   p.lattice_spacing_d = read_double(raw, "dem.lattice_spacing", p.lattice_spacing_d);
+  p.rate_grains_s = optional_double(raw, "dem.rate");
+  p.mass_rate_kg_s = optional_double(raw, "dem.mass_rate");
+  p.fill_x_m = optional_double(raw, "dem.fill_x");
+  p.fill_y_m = optional_double(raw, "dem.fill_y");
+  p.inlet_diameter_m = optional_double(raw, "dem.inlet_diameter");
+  p.insert_height_m = optional_double(raw, "dem.insert_height");
+  p.insert_speed_m_s = read_double(raw, "dem.insert_speed", p.insert_speed_m_s);
   p.initial_speed_m_s = read_double(raw, "dem.initial_speed", p.initial_speed_m_s);
   p.dt_s = optional_double(raw, "dem.dt");
   p.skin_m = optional_double(raw, "dem.skin");
@@ -53,6 +62,10 @@ dem::DemParams read_dem_params(const Config& c) {
   p.sample_every = read_int(raw, "dem.sample_every", p.sample_every);
   p.output_every = read_int(raw, "dem.output_every", p.output_every);
   p.band_height_m = optional_double(raw, "dem.band_height");
+  p.checkpoint_every = read_uint64(raw, "dem.checkpoint_every", p.checkpoint_every);
+  // Frames with output.vtk or a given dem.vtk_every; by default every 10th output step.
+  p.vtk_every =
+      read_uint64(raw, "dem.vtk_every", c.output.vtk ? 10 * std::uint64_t(std::max(1, p.output_every)) : 0);
   try {
     dem::validate(p);
   } catch (const InputError& e) {

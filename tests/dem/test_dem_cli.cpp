@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "../cli/run_silo.hpp"
@@ -27,7 +28,9 @@ std::filesystem::path tiny_config() {
 
 TEST(DemCli, WritesLayersSummaryAndEnergy) {
   const auto out = scratch_dir("dem_out");
-  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string(), "dem");
+  const auto r = run_silo(
+      "dem --quiet --config " + tiny_config().string() + " --out " + out.string() + " --set output.vtk=true",
+      "dem");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = slurp_file(out / "dem_layers.csv");
   EXPECT_EQ(csv.rfind("layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,", 0), 0u);
@@ -39,6 +42,36 @@ TEST(DemCli, WritesLayersSummaryAndEnergy) {
   // At rest the floor and the walls carry the weight (1 %: residual motion).
   EXPECT_NEAR(s["totals"]["balance_error"].get<double>(), 0.0, 0.01);
   EXPECT_GT(s["grain_steps_per_s"].get<double>(), 0.0);
+  // VTK: a frame every 10 output steps (2000 steps) and the final state.
+  const std::string pvd = slurp_file(out / "dem_grains.pvd");
+  const std::uint64_t steps = s["counts"]["steps"];
+  std::size_t frames = 0;
+  for (auto at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1), ++frames) {
+    const auto name = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
+    const std::string vtp = slurp_file(out / name);
+    EXPECT_NE(vtp.find("NumberOfPoints=\"45\""), std::string::npos) << name;
+    EXPECT_NE(vtp.find("</VTKFile>"), std::string::npos) << name;
+  }
+  EXPECT_EQ(frames, steps / 2000 + 1);
+  EXPECT_EQ(s["vtk"]["frames"], frames);
+  char last[48];
+  std::snprintf(last, sizeof last, "dem_grains_%012llu.vtp", static_cast<unsigned long long>(steps));
+  EXPECT_NE(pvd.find(last), std::string::npos);
+}
+
+TEST(DemCli, AnUnsettledBedStillGetsItsReferences) {
+  // One lattice layer under the rim, stopped while it falls: there is no bulk
+  // slab to measure the packing in, so the references take
+  // reference.packing_fraction (0.6) and say so.
+  const auto out = scratch_dir("dem_short");
+  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() +
+                              " --set dem.grains=9 --set dem.max_time=0.002 --set dem.settle_time=0.002",
+                          "dem_short");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_EQ(s["stop"]["reason"], "time_limit");
+  EXPECT_EQ(s["packing"]["bulk"], 0.0);
+  EXPECT_EQ(s["packing"]["references"], 0.6);
 }
 
 TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
@@ -57,6 +90,122 @@ TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
   r = run_silo("dem --config " + cfg + " --out " + out + " --set dem.frobnicate=1", "dem_key");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown key dem.frobnicate"), std::string::npos) << r.err;
+}
+
+// The summary without what legitimately differs between two runs of one
+// config: timings, vector capacities and the checkpoint bookkeeping.
+nlohmann::json comparable_summary(const std::filesystem::path& dir) {
+  auto s = nlohmann::json::parse(slurp_file(dir / "dem_summary.json"));
+  for (const char* k : {"elapsed_s", "run_s", "grain_steps_per_s", "cpu_s", "grain_steps_per_cpu_s",
+                        "memory_bytes_per_grain", "checkpoints"})
+    s.erase(k);
+  s["inputs"].erase("config_file");
+  return s;
+}
+
+TEST(DemCli, ResumeFromACheckpointGivesTheSameFilesAsAStraightRun) {
+  // The tiny run has 37,500 steps (settled at 0.37 s + the window); its
+  // checkpoints at 15,000 and 30,000 steps, VTK frames every 10,000. Resuming
+  // from the first checkpoint (as after a crash there) must write
+  // byte-identical CSVs, VTK frames and .pvd, and the same summary but for
+  // timings; --resume without FILE takes the newest one.
+  const auto cfg = tiny_config().string();
+  const auto straight = scratch_dir("dem_straight"), ck = scratch_dir("dem_ck");
+  const std::string vtk = " --set dem.vtk_every=10000";
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + straight.string() + vtk, "dem_straight");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_silo(
+      "dem --quiet --config " + cfg + " --out " + ck.string() + vtk + " --set dem.checkpoint_every=15000",
+      "dem_ck");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto first = ck / "dem_checkpoint_000000015000.bin";
+  ASSERT_TRUE(std::filesystem::exists(first));
+  ASSERT_TRUE(std::filesystem::exists(ck / "dem_checkpoint_000000030000.bin"));
+  // What the crashed run wrote after the checkpoint goes (the frame at 10,000 was before it).
+  const std::vector<std::string> files{"dem_layers.csv",
+                                       "dem_energy.csv",
+                                       "dem_grains.pvd",
+                                       "dem_grains_000000020000.vtp",
+                                       "dem_grains_000000030000.vtp",
+                                       "dem_grains_000000037500.vtp"};
+  for (const auto& f : files) ASSERT_TRUE(std::filesystem::remove(ck / f)) << f;
+  std::filesystem::remove(ck / "dem_summary.json");
+  r = run_silo(
+      "dem --config " + cfg + " --out " + ck.string() + vtk + " --threads 2 --resume " + first.string(),
+      "dem_resume");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("dem average"), std::string::npos) << "the progress line: " << r.err;
+  for (const auto& f : files) EXPECT_TRUE(slurp_file(ck / f) == slurp_file(straight / f)) << f;
+  EXPECT_EQ(comparable_summary(ck), comparable_summary(straight));
+  const auto s = nlohmann::json::parse(slurp_file(ck / "dem_summary.json"));
+  EXPECT_EQ(s["checkpoints"]["resumed_at_step"], 15000);
+  // Without FILE: the newest (30,000).
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + vtk + " --resume", "dem_resume2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp_file(ck / "dem_summary.json"))["checkpoints"]["resumed_at_step"],
+            30000);
+  EXPECT_EQ(slurp_file(ck / "dem_layers.csv"), slurp_file(straight / "dem_layers.csv"));
+}
+
+TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
+  const auto cfg = tiny_config().string();
+  const auto ck = scratch_dir("dem_ck_bad");
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume", "dem_none");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--resume: no checkpoint dem_checkpoint_*.bin in"), std::string::npos) << r.err;
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() +
+                   " --set dem.checkpoint_every=30000 --set dem.max_time=0.31 --set dem.settle_time=0.3",
+               "dem_ck_short");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto file = ck / "dem_checkpoint_000000030000.bin";
+  ASSERT_TRUE(std::filesystem::exists(file));
+  // Another config: refused, the differing key named.
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() + " --resume --set dem.friction=0.3",
+               "dem_other");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("was written for another config: dem.friction = (absent) there, 0.3 here"),
+            std::string::npos)
+      << r.err;
+  // Another seed is another config too.
+  r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() +
+                   " --set dem.max_time=0.31 --set dem.settle_time=0.3 --seed 5 --resume",
+               "dem_seed");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("seed = 1 there, 5 here"), std::string::npos) << r.err;
+  // A file that is not a checkpoint.
+  std::ofstream(ck / "junk.bin") << "not a checkpoint";
+  r = run_silo(
+      "dem --quiet --config " + cfg + " --out " + ck.string() + " --resume " + (ck / "junk.bin").string(),
+      "dem_junk");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("junk.bin: not a silo checkpoint"), std::string::npos) << r.err;
+}
+
+TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {
+  // configs/dem_heap.ini, shortened to 100 grains: the summary carries the
+  // insertion and the repose fit (its value is tested in test_repose.cpp).
+  const std::string cfg = std::string(SILO_SOURCE_DIR) + "/configs/dem_heap.ini";
+  const auto out = scratch_dir("dem_heap");
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + out.string() +
+                        " --set dem.grains=100 --set dem.settle_time=0.3 --set dem.max_time=0.35",
+                    "dem_heap");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_EQ(s["insertion"]["mode"], "point");
+  EXPECT_EQ(s["insertion"]["inserted"], 100);
+  EXPECT_EQ(s["counts"]["grains"], 100);
+  EXPECT_TRUE(s["repose"]["ok"].get<bool>());
+  EXPECT_GT(s["repose"]["angle_deg"].get<double>(), 0.0);
+  r = run_silo("dem --config " + cfg + " --out " + out.string() + " --set dem.rate=1e5", "dem_rate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.rate = 1e+05 grains/s: more than the inlet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(--set)"), std::string::npos) << r.err;
+  r = run_silo("dem --config " + tiny_config().string() + " --out " + out.string() + " --set dem.insert=rain",
+               "dem_norate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.insert = rain: give one of dem.rate (grains/s) or dem.mass_rate (kg/s)"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace
