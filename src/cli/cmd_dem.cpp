@@ -14,6 +14,7 @@
 #include "dem_outputs.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
+#include "silo/dem/discharge.hpp"
 #include "silo/dem/filling.hpp"
 #include "silo/dem/repose.hpp"
 #include "silo/io/checkpoint.hpp"
@@ -71,6 +72,36 @@ std::filesystem::path resume(const CommonOptions& opts, const std::string& finge
 // otherwise be taken for this run's by a later --resume.
 void remove_old_checkpoints(const std::filesystem::path& dir) {
   while (const auto old = io::newest_checkpoint(dir, kCheckpointPrefix)) std::filesystem::remove(*old);
+}
+
+// dem_discharge.csv and the summary's "discharge": the discharged mass over
+// time, the steady mass flow rate and Beverloo's for a circular outlet.
+nlohmann::json discharge_json(const dem::FillState& st, const io::Config& c, double rho_bulk, double d,
+                              std::size_t grains_left, const std::filesystem::path& out_dir) {
+  std::string csv = "t_s,discharged_kg\n";
+  for (std::size_t i = 0; i < st.discharge_t_s.size(); ++i)
+    csv += io::format_double(st.discharge_t_s[i] - st.discharge_open_s) + "," +
+           io::format_double(st.discharge_kg[i]) + "\n";
+  io::write_file_atomic(out_dir / "dem_discharge.csv", csv);
+  const dem::FlowRate w = dem::steady_flow_rate(st.discharge_t_s, st.discharge_kg);
+  const auto& o = c.silo.outlet;
+  const bool circle = o.shape == geometry::OutletShape::circle;
+  const double w_b = circle ? dem::beverloo_kg_s(rho_bulk, o.size_m, d) : 0.0;
+  nlohmann::json j = {
+      {"opened_at_s", st.discharge_open_s},
+      {"discharged_kg", st.discharge_kg.empty() ? 0.0 : st.discharge_kg.back()},
+      {"grains_left", grains_left},
+      {"mass_flow_kg_s", w.ok ? nlohmann::json(w.kg_s) : nlohmann::json()},
+      {"fit",
+       {{"r2", w.r2},
+        {"from_s", w.from_s - st.discharge_open_s},
+        {"to_s", w.to_s - st.discharge_open_s},
+        {"points", w.points}}},
+      {"rule", "least-squares slope of the discharged mass between 20 % and 80 % of the total"},
+      {"beverloo_kg_s", circle ? nlohmann::json(w_b) : nlohmann::json()},
+      {"beverloo", "W = 0.58 rho_b sqrt(g) (D - 1.5 d)^2.5, rho_b = rho_s packing_bulk (circular outlets)"}};
+  if (circle && w.ok && w_b > 0) j["ratio_to_beverloo"] = w.kg_s / w_b;
+  return j;
 }
 
 }  // namespace
@@ -226,6 +257,9 @@ int run_dem(const CommonOptions& opts) {
            "distance from the fill axis, least squares from 1.5 d to the toe or 2 d off the wall"}};
     }
   }
+  if (p.discharge_at_s)
+    s["discharge"] =
+        discharge_json(st, c, c.material.density_kg_m3 * r.layout.packing_bulk, d, n, opts.out_dir);
   s["checkpoints"] = {{"every_steps", p.checkpoint_every},
                       {"written", checkpoints},
                       {"resumed_from", resumed_from.string()},

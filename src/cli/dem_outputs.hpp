@@ -13,8 +13,9 @@
 
 namespace silo::cli {
 
-// dem_energy.csv: one row per output step; balance_error = total - inserted
-// (the energy the grains had when they were created).
+// dem_energy.csv: one row per output step; balance_error = total + removed -
+// inserted (the energy the grains had when they were created, and when they
+// left through the outlet).
 class EnergyLog {
  public:
   explicit EnergyLog(const dem::Energies& start);

@@ -136,6 +136,9 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   o.out_dir = out;
   if (vm.count("seed")) o.seed = seed;
   if (vm.count("resume")) {
+    if (std::string(cmd.name) != "dem")
+      throw InputError("--resume: only silo dem writes checkpoints (see silo " + std::string(cmd.name) +
+                       " --help)");
     o.resume = true;
     o.resume_file = resume;
   }

@@ -11,6 +11,7 @@ add_library(silo_dem
   params.cpp
   measure.cpp
   repose.cpp
+  discharge.cpp
   insertion.cpp
   filling.cpp
   fill_state.cpp)

@@ -31,12 +31,12 @@ Engine::Engine(EngineSetup setup, Particles grains) : s_(std::move(setup)), p_(s
   const double max_cells = 4.0 * double(std::max(p_.size(), s_.grid_grains)) + 64.0;
   const double cell = std::max(2.0 * r_max + s_.skin_m, std::cbrt(ext.x() * ext.y() * ext.z() / max_cells));
   grid_ = make_grid(s_.domain_min, s_.domain_max, cell);
-  for (std::size_t i = 0; i < p_.size(); ++i) inserted_J_ += creation_energy(i);
+  for (std::size_t i = 0; i < p_.size(); ++i) inserted_J_ += mechanical_energy(i);
   update_neighbours();
   compute_forces(false);
 }
 
-double Engine::creation_energy(std::size_t i) const {
+double Engine::mechanical_energy(std::size_t i) const {
   return 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.omega[i].squaredNorm() / p_.inv_inertia[i]) -
          p_.mass[i] * s_.gravity.dot(p_.pos[i]);
 }
@@ -45,8 +45,33 @@ void Engine::add_grain(const Vec3& x, const Vec3& v, double r, double rho) {
   if (r > s_.max_radius_m) throw std::logic_error("Engine::add_grain: radius above the grid's max_radius_m");
   p_.add(x, v, r, rho);
   p_.force.back() = p_.mass.back() * s_.gravity;
-  inserted_J_ += creation_energy(p_.size() - 1);
+  inserted_J_ += mechanical_energy(p_.size() - 1);
   invalidate();
+}
+
+std::size_t Engine::remove_below(double z_m) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) k += p_.pos[i].z() < z_m ? 1 : 0;
+  if (k == 0) return 0;
+  std::vector<std::uint8_t> remove(p_.size(), 0);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.pos[i].z() >= z_m) continue;
+    remove[i] = 1;
+    removed_J_ += mechanical_energy(i);
+    removed_kg_ += p_.mass[i];
+    removed_dissipation_J_[0] += p_.diss_normal[i];
+    removed_dissipation_J_[1] += p_.diss_tangential[i];
+    removed_dissipation_J_[2] += p_.diss_damping[i];
+  }
+  rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min, remove);
+  max_disp2_ = 0.0;
+  for_each_array(rec_, [](auto& v) { v.clear(); });  // per slot: stale until the next recording step
+  return k;
+}
+
+void Engine::open_outlet() {
+  s_.walls.outlet_open = true;
+  invalidate();  // the floor's distances changed
 }
 
 void Engine::step(bool record) {
@@ -267,6 +292,10 @@ Energies Engine::energies() const {
     if (i < rec_.elastic_J.size()) e.elastic_J += rec_.elastic_J[i];
   }
   e.inserted_J = inserted_J_;
+  e.removed_J = removed_J_;
+  e.dissipated_normal_J += removed_dissipation_J_[0];
+  e.dissipated_tangential_J += removed_dissipation_J_[1];
+  e.dissipated_damping_J += removed_dissipation_J_[2];
   return e;
 }
 

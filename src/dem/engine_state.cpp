@@ -17,7 +17,7 @@
 namespace silo::dem {
 namespace {
 
-constexpr std::uint32_t kStateTag = 0x454e4731;  // "ENG1"
+constexpr std::uint32_t kStateTag = 0x454e4732;  // "ENG2"
 
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {
@@ -40,6 +40,10 @@ void Engine::save_state(ByteWriter& out) const {
   out.put(time_s_);
   out.put(steps_);
   out.put(inserted_J_);
+  out.put(removed_J_);
+  out.put(removed_kg_);
+  out.put(removed_dissipation_J_);
+  out.put(static_cast<std::uint8_t>(s_.walls.outlet_open));
 }
 
 void Engine::load_state(ByteReader& in) {
@@ -70,6 +74,10 @@ void Engine::load_state(ByteReader& in) {
   in.get(time_s_);
   in.get(steps_);
   in.get(inserted_J_);
+  in.get(removed_J_);
+  in.get(removed_kg_);
+  in.get(removed_dissipation_J_);
+  s_.walls.outlet_open = in.get<std::uint8_t>() != 0;
   p_ = std::move(p);
   lists_ = std::move(l);
   rec_ = std::move(rec);

@@ -23,7 +23,7 @@ void state_fields(S& st, F&& f) {
   auto& s = st.sums;
   f(s.wall_normal_N), f(s.wall_vertical_N), f(s.solid_m3), f(s.s_xx), f(s.s_yy), f(s.s_zz);
   f(s.floor_N), f(s.wall_vertical_N_total), f(s.wall_normal_N_total), f(s.weight_N), f(s.samples);
-  f(st.window_steps), f(st.window_done);
+  f(st.window_steps), f(st.window_done), f(st.discharge_open_s), f(st.discharge_t_s), f(st.discharge_kg);
 }
 
 }  // namespace

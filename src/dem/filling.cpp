@@ -66,6 +66,9 @@ Particles lattice_grains(const geometry::SiloSection& section, double height_m, 
 SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
                             const DemParams& p) {
   validate(p);
+  if (p.discharge_at_s && silo.outlet.shape == geometry::OutletShape::none)
+    throw InputError("dem.discharge_at = " + std::to_string(*p.discharge_at_s) +
+                     " s: the silo has no outlet to open (silo.outlet_shape = none)");
   if (silo.has_hopper())
     throw InputError("silo.hopper_height = " + std::to_string(silo.hopper_height_m) +
                      ": the DEM has no hopper walls yet (use a flat floor)");
@@ -86,6 +89,7 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   s.max_radius_m = r;
   s.grid_grains = p.grains;
   s.walls = make_walls(silo.section, silo.height_m);
+  s.walls.outlet = silo.outlet;
   s.skin_m = p.skin_m.value_or(0.5 * d_m);
   s.damping_1_s = p.damping_1_s;
   const Vec2 lo = silo.section.bbox_min(), hi = silo.section.bbox_max();
@@ -148,7 +152,36 @@ void average_iteration(Engine& e, FillState& st, const DemParams& p, double d_m,
   e.step(sample || out || record);
   if (sample) add_sample(st.sums, e, st.layout);
   if (out && h.output) h.output(progress(e, "average", d_m));
-  if (s == st.window_steps) st.phase = FillPhase::done;
+  if (s == st.window_steps) st.phase = p.discharge_at_s ? FillPhase::discharge : FillPhase::done;
+}
+
+// One step of the discharge: the outlet opens at discharge_at (at once if
+// the fill ended later); grains 2 d below the floor leave before each step;
+// the discharged mass is logged at the opening and every output step.
+void discharge_iteration(Engine& e, FillState& st, const DemParams& p, double d_m, bool record,
+                         const FillHooks& h) {
+  const double dt = e.setup().dt_s;
+  bool open = e.setup().walls.outlet_open;
+  if (!open && e.time_s() >= *p.discharge_at_s - 0.5 * dt) {
+    e.open_outlet();
+    open = true;
+    st.discharge_open_s = e.time_s();
+    st.discharge_t_s.push_back(e.time_s());
+    st.discharge_kg.push_back(e.removed_kg());
+  }
+  if (open) e.remove_below(-2.0 * d_m);
+  const bool out = (e.steps() + 1) % static_cast<std::uint64_t>(p.output_every) == 0;
+  e.step(out || record);
+  if (out) {
+    if (h.output) h.output(progress(e, "discharge", d_m));
+    if (open) {
+      st.discharge_t_s.push_back(e.time_s());
+      st.discharge_kg.push_back(e.removed_kg());
+    }
+  }
+  const bool over =
+      e.time_s() >= st.discharge_open_s + p.discharge_time_s - 0.5 * dt || e.grains().size() == 0;
+  if (open && over) st.phase = FillPhase::done;
 }
 
 }  // namespace
@@ -162,8 +195,10 @@ void run_filling(Engine& e, FillState& st, const DemParams& p, double d_m, doubl
     const bool frame = frame_every != 0 && (before + 1) % frame_every == 0;
     if (st.phase == FillPhase::settle)
       settle_iteration(e, st, p, d_m, area_m2, frame, h, ins);
-    else
+    else if (st.phase == FillPhase::average)
       average_iteration(e, st, p, d_m, frame, h);
+    else
+      discharge_iteration(e, st, p, d_m, frame, h);
     if (frame) h.frame(e);
     // The time-limit stop may take two steps: a multiple can be passed, not hit.
     if (ck_every != 0 && st.phase != FillPhase::done && e.steps() / ck_every != before / ck_every)

@@ -119,6 +119,29 @@ void for_each_near(const Particles& p, const CellGrid& g, const std::vector<std:
       }
 }
 
+// Drops the grains of slots with remove[s] != 0 and renumbers the ids densely
+// in their old order (so a pair's (lower, higher) key keeps its orientation).
+// Returns the old id of each new id.
+std::vector<std::uint32_t> remove_grains(Particles& p, const std::vector<std::uint8_t>& remove) {
+  const std::size_t n = p.size();
+  std::vector<std::uint8_t> gone(n, 0);  // by id
+  std::vector<std::uint32_t> keep;       // slots
+  for (std::size_t s = 0; s < n; ++s)
+    if (remove[s])
+      gone[p.id[s]] = 1;
+    else
+      keep.push_back(static_cast<std::uint32_t>(s));
+  std::vector<std::uint32_t> new_of_old(n, 0), old_of_new;
+  for (std::uint32_t g = 0; g < n; ++g)
+    if (!gone[g]) {
+      new_of_old[g] = static_cast<std::uint32_t>(old_of_new.size());
+      old_of_new.push_back(g);
+    }
+  p.permute(keep);
+  for (auto& id : p.id) id = new_of_old[id];
+  return old_of_new;
+}
+
 void prefix(std::vector<std::uint32_t>& offset) {
   for (std::size_t i = 0; i + 1 < offset.size(); ++i) offset[i + 1] += offset[i];
 }
@@ -143,12 +166,16 @@ CellGrid make_grid(const Vec3& lo, const Vec3& hi, double min_cell_m) {
 }
 
 void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls& walls, double skin_m,
-             std::ptrdiff_t parallel_min) {
-  const std::size_t n = p.size();
+             std::ptrdiff_t parallel_min, const std::vector<std::uint8_t>& remove) {
   // Keys before the slots move: partner ids and facets.
   const SavedHistory pair_h = save_pair_history(p, l);
   const SavedHistory wall_h =
       save_history(p, l.wall_offset, l.wall_xi, [&](std::uint32_t e) { return l.wall_facet[e]; });
+  // The history is keyed by the ids before a removal.
+  const std::vector<std::uint32_t> old_id =
+      remove.empty() ? std::vector<std::uint32_t>{} : remove_grains(p, remove);
+  const auto was = [&](std::uint32_t id) { return old_id.empty() ? id : old_id[id]; };
+  const std::size_t n = p.size();
 
   const std::vector<std::uint32_t> cell_start = sort_by_cell(p, grid);
 
@@ -172,7 +199,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
         for_each_near(p, grid, cell_start, i, skin_m, [&](std::uint32_t j) {
           const std::uint32_t a = p.id[i], b = p.id[j];
           l.partner[e] = j;
-          l.xi[e] = a < b ? pair_h.find(a, b) : Vec3(-pair_h.find(b, a));
+          l.xi[e] = a < b ? pair_h.find(was(a), was(b)) : Vec3(-pair_h.find(was(b), was(a)));
           ++e;
         });
       },
@@ -208,7 +235,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
     for (std::size_t f = 0; f < nf; ++f)
       if (walls.distance(f, p.pos[i]) < p.radius[i] + skin_m) {
         l.wall_facet[e] = static_cast<std::uint32_t>(f);
-        l.wall_xi[e] = wall_h.find(p.id[i], static_cast<std::uint32_t>(f));
+        l.wall_xi[e] = wall_h.find(was(p.id[i]), static_cast<std::uint32_t>(f));
         ++e;
       }
   }

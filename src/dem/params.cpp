@@ -59,6 +59,9 @@ void validate(const DemParams& p) {
   require(p.average_time_s >= 0, "dem.average_time", p.average_time_s, "must be >= 0 (s)");
   require(p.sample_every >= 1, "dem.sample_every", p.sample_every, "must be >= 1 (steps)");
   require(p.output_every >= 1, "dem.output_every", p.output_every, "must be >= 1 (steps)");
+  if (p.discharge_at_s)
+    require(*p.discharge_at_s >= 0, "dem.discharge_at", *p.discharge_at_s, "must be >= 0 (s)");
+  require(p.discharge_time_s > 0, "dem.discharge_time", p.discharge_time_s, "must be positive (s)");
   if (p.band_height_m)
     require(*p.band_height_m > 0, "dem.band_height", *p.band_height_m, "must be positive (m)");
 }

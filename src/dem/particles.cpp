@@ -5,7 +5,7 @@ namespace {
 
 template <class T>
 void permute_one(std::vector<T>& v, const std::vector<std::uint32_t>& new_to_old) {
-  std::vector<T> out(v.size());
+  std::vector<T> out(new_to_old.size());
   for (std::size_t s = 0; s < new_to_old.size(); ++s) out[s] = v[new_to_old[s]];
   v.swap(out);
 }

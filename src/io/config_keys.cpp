@@ -82,7 +82,10 @@ const std::vector<KeyInfo>& known_keys() {
       {"dem.sample_every", "steps between samples in the window (default 100)"},
       {"dem.output_every", "steps between energy rows, progress lines and stop tests (default 1000)"},
       {"dem.band_height", "height of the measurement bands (m, default 2 d)"},
-      {"dem.discharge_at", "start of discharge (s; not implemented yet)"},
+      {"dem.discharge_at",
+       "open the floor outlet at this time (s; not before the fill's averaging window ends; absent: no "
+       "discharge)"},
+      {"dem.discharge_time", "length of the discharge (s, default 1); grains 2 d below the floor leave"},
       {"dem.checkpoint_every",
        "steps between checkpoints dem_checkpoint_<step>.bin in --out (0 = none, default); silo dem --resume"},
       {"dem.vtk_every",

@@ -27,8 +27,6 @@ InputError with_origin(const RawConfig& raw, const InputError& e) {
 
 dem::DemParams read_dem_params(const Config& c) {
   const RawConfig& raw = c.raw;
-  if (has_key(raw, "dem.discharge_at"))
-    throw InputError(describe(raw, "dem.discharge_at") + ": not implemented yet in the DEM core");
   dem::DemParams p;
   p.contact = read_word(raw, "dem.contact", p.contact);
   p.law.youngs_modulus_Pa = read_double(raw, "dem.youngs_modulus", p.law.youngs_modulus_Pa);
@@ -62,6 +60,8 @@ dem::DemParams read_dem_params(const Config& c) {
   p.sample_every = read_int(raw, "dem.sample_every", p.sample_every);
   p.output_every = read_int(raw, "dem.output_every", p.output_every);
   p.band_height_m = optional_double(raw, "dem.band_height");
+  p.discharge_at_s = optional_double(raw, "dem.discharge_at");
+  p.discharge_time_s = read_double(raw, "dem.discharge_time", p.discharge_time_s);
   p.checkpoint_every = read_uint64(raw, "dem.checkpoint_every", p.checkpoint_every);
   // Frames with output.vtk or a given dem.vtk_every; by default every 10th output step.
   p.vtk_every =

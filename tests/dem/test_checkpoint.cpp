@@ -34,9 +34,17 @@ DemParams small_params() {
   return p;
 }
 
-SiloEngine small_silo(const DemParams& p) {
-  const geometry::SiloGeometry g{geometry::make_square(6 * 2 * kRadius), 0.045};
-  return make_silo_engine(g, 2 * kRadius, kDensity, p);
+geometry::SiloGeometry small_geometry(double outlet_d = 0.0) {
+  geometry::SiloGeometry g{geometry::make_square(6 * 2 * kRadius), 0.045};
+  if (outlet_d > 0) {
+    g.outlet.shape = geometry::OutletShape::circle;
+    g.outlet.size_m = outlet_d * 2 * kRadius;
+  }
+  return g;
+}
+
+SiloEngine small_silo(const DemParams& p, double outlet_d = 0.0) {
+  return make_silo_engine(small_geometry(outlet_d), 2 * kRadius, kDensity, p);
 }
 
 std::string state_bytes(const Engine& e, const FillState& st) {
@@ -52,10 +60,11 @@ std::string state_bytes(const Engine& e, const FillState& st) {
 // (positions, velocities, spins, forces, contact histories, lists, records,
 // energy accumulators, band sums, insertion RNG) must agree byte for byte.
 // Returns the phases the checkpoints were taken in.
-std::vector<FillPhase> expect_resume_identical(const DemParams& p, std::uint64_t every) {
+std::vector<FillPhase> expect_resume_identical(const DemParams& p, std::uint64_t every,
+                                               double outlet_d = 0.0) {
   const double d = 2 * kRadius, area = std::pow(6 * d, 2);
   omp_set_num_threads(1);
-  SiloEngine a = small_silo(p);
+  SiloEngine a = small_silo(p, outlet_d);
   const Inserter* ins_a = a.inserter ? &*a.inserter : nullptr;
   FillState st_a;
   if (ins_a) st_a.insert = ins_a->start(3);
@@ -72,7 +81,7 @@ std::vector<FillPhase> expect_resume_identical(const DemParams& p, std::uint64_t
   const std::string straight = state_bytes(a.engine, st_a);
   omp_set_num_threads(2);
   for (const std::string& ck : saved) {
-    SiloEngine b = small_silo(p);
+    SiloEngine b = small_silo(p, outlet_d);
     FillState st_b;
     ByteReader r(ck);
     b.engine.load_state(r);
@@ -106,6 +115,29 @@ TEST(Checkpoint, ResumeDuringRainIsBitIdentical) {
   p.max_time_s = 0.18;
   const auto phases = expect_resume_identical(p, 5000);
   EXPECT_EQ(phases.size(), 3u);
+}
+
+TEST(Checkpoint, ResumeDuringDischargeIsBitIdentical) {
+  // The lattice fill of the first test, then a 4 d outlet opened for 0.1 s
+  // (from step 4400; the first grains leave near step 10,400): the one at
+  // 4000 steps falls into the averaging window (the time limit stops the
+  // fill at step 4000), those at 8000 and 12,000 into the discharge, the last
+  // after grains have left (the open outlet, the removed grains' mass and
+  // energy, the renumbered ids and the discharge log must carry over).
+  DemParams p = small_params();
+  p.discharge_at_s = 0.0;
+  p.discharge_time_s = 0.1;
+  const auto phases = expect_resume_identical(p, 4000, 4.0);
+  EXPECT_EQ(phases, (std::vector<FillPhase>{FillPhase::average, FillPhase::discharge, FillPhase::discharge}));
+  SiloEngine a = small_silo(p, 4.0);
+  FillHooks h;
+  h.checkpoint_every = 12000;
+  double removed_at_12000 = 0.0;
+  h.checkpoint = [&](const Engine& e, const FillState&) { removed_at_12000 = e.removed_kg(); };
+  FillState st;
+  run_filling(a.engine, st, p, 2 * kRadius, std::pow(12 * kRadius, 2), h);
+  EXPECT_GT(removed_at_12000, 0.0);
+  EXPECT_GT(a.engine.removed_kg(), removed_at_12000);
 }
 
 TEST(Checkpoint, TruncatedStateIsRefused) {

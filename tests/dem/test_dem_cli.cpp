@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../cli/run_silo.hpp"
+#include "silo/common/vec.hpp"
 
 namespace silo {
 namespace {
@@ -172,6 +173,10 @@ TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
                "dem_seed");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("seed = 1 there, 5 here"), std::string::npos) << r.err;
+  // Only dem has checkpoints.
+  r = run_silo("janssen --config " + cfg + " --out " + ck.string() + " --resume", "janssen_resume");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--resume: only silo dem writes checkpoints"), std::string::npos) << r.err;
   // A file that is not a checkpoint.
   std::ofstream(ck / "junk.bin") << "not a checkpoint";
   r = run_silo(
@@ -179,6 +184,32 @@ TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
       "dem_junk");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("junk.bin: not a silo checkpoint"), std::string::npos) << r.err;
+}
+
+TEST(DemCli, DischargeWritesItsLogAndNeedsAnOutlet) {
+  // The tiny column over a 3 d outlet, opened for 0.15 s after the fill:
+  // dem_discharge.csv from t = 0 (the opening) and the summary's mass
+  // balance; without an outlet discharge_at is refused.
+  const auto cfg = tiny_config().string();
+  const auto out = scratch_dir("dem_discharge");
+  const std::string outlet = " --set silo.outlet_shape=circle --set silo.outlet_size=0.018";
+  auto r = run_silo("dem --quiet --config " + cfg + " --out " + out.string() + outlet +
+                        " --set dem.discharge_at=0 --set dem.discharge_time=0.15",
+                    "dem_discharge");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = slurp_file(out / "dem_discharge.csv");
+  EXPECT_EQ(csv.rfind("t_s,discharged_kg\n0,0\n", 0), 0u) << csv.substr(0, 80);
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  const double grain_kg = 1150 * silo::pi * 0.006 * 0.006 * 0.006 / 6;
+  const double left = s["discharge"]["grains_left"], out_kg = s["discharge"]["discharged_kg"];
+  EXPECT_LT(left, 45);
+  EXPECT_NEAR(out_kg, (45 - left) * grain_kg, 1e-12);
+  EXPECT_EQ(s["counts"]["grains"], left);
+  r = run_silo("dem --config " + cfg + " --out " + out.string() + " --set dem.discharge_at=0.5",
+               "dem_nooutlet");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.discharge_at = 0.5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the silo has no outlet to open"), std::string::npos) << r.err;
 }
 
 TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {

@@ -68,11 +68,13 @@ struct Energies {
   // Kinetic + potential energy the grains brought with them when they were
   // created (at t = 0, or when rain inserted them): what the rest must add up to.
   double inserted_J = 0.0;
+  // Kinetic + potential energy of the grains removed (discharged) when they left.
+  double removed_J = 0.0;
   double total() const {
     return kinetic_J + potential_J + elastic_J + dissipated_normal_J + dissipated_tangential_J +
            dissipated_damping_J;
   }
-  double balance_error_J() const { return total() - inserted_J; }
+  double balance_error_J() const { return total() + removed_J - inserted_J; }
 };
 
 class Engine {
@@ -87,6 +89,14 @@ class Engine {
   // its first half kick sees gravity (it has no contacts yet). r must not
   // exceed the grid's max_radius_m (logic_error).
   void add_grain(const Vec3& x, const Vec3& v, double r, double rho);
+  // Removes the grains with centre below z_m between steps (discharge): the
+  // lists are rebuilt at once, the others keep their history, ids are
+  // renumbered densely in their old order; the energy and the dissipation
+  // they carried are booked (Energies::removed_J). Returns how many left.
+  std::size_t remove_below(double z_m);
+  // Opens the floor outlet (Walls::outlet) for the rest of the run.
+  void open_outlet();
+  double removed_kg() const { return removed_kg_; }
 
   // Everything the next steps read, bit for bit: grains, lists and their
   // tangential history, records, grid, time, step and energy accumulators.
@@ -123,7 +133,7 @@ class Engine {
   template <class Law, bool Record>
   void gather(const Law& law);
   void kick();
-  double creation_energy(std::size_t i) const;  // kinetic + potential of grain i, J
+  double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
 
   EngineSetup s_;
   Particles p_;
@@ -134,6 +144,9 @@ class Engine {
   double time_s_ = 0.0;
   std::uint64_t steps_ = 0;
   double inserted_J_ = 0.0;  // see Energies::inserted_J
+  double removed_J_ = 0.0;   // see Energies::removed_J
+  double removed_kg_ = 0.0;
+  std::array<double, 3> removed_dissipation_J_{0, 0, 0};  // normal, tangential, damping of removed grains
 };
 
 }  // namespace silo::dem

@@ -14,6 +14,9 @@
 // "settled" when the unbalanced-force ratio < settle_unbalanced and
 // E_kin < settle_kinetic N m g d, or as "time_limit" at max_time; then it
 // runs average_time more, sampling the bands every sample_every steps.
+// Discharge (dem.discharge_at): then the floor outlet opens, at discharge_at
+// or at once if the window ended later, for discharge_time; grains whose
+// centre falls 2 d below the floor leave the run.
 
 #include <cstdint>
 #include <functional>
@@ -50,7 +53,7 @@ enum class StopReason : std::uint8_t { settled, time_limit };
 const char* to_string(StopReason r);
 
 struct Progress {
-  const char* phase = "settle";  // "settle" | "average"
+  const char* phase = "settle";  // "settle" | "average" | "discharge"
   double time_s = 0.0;
   std::uint64_t step = 0;
   Energies energies;
@@ -59,7 +62,7 @@ struct Progress {
   std::uint64_t grains = 0;
 };
 
-enum class FillPhase : std::uint8_t { settle, average, done };
+enum class FillPhase : std::uint8_t { settle, average, discharge, done };
 
 // Everything the filling scenario carries from step to step besides the
 // engine: the phase, the stop, the band layout and the sampling sums. With
@@ -71,9 +74,11 @@ struct FillState {
   Progress at_stop;
   BandLayout layout;
   BandSums sums;
-  std::uint64_t window_steps = 0;  // length of the averaging window (steps)
-  std::uint64_t window_done = 0;   // steps of it already run
-  InsertState insert;              // rain / point insertion
+  std::uint64_t window_steps = 0;                   // length of the averaging window (steps)
+  std::uint64_t window_done = 0;                    // steps of it already run
+  InsertState insert;                               // rain / point insertion
+  double discharge_open_s = 0.0;                    // when the outlet opened
+  std::vector<double> discharge_t_s, discharge_kg;  // discharged mass at the opening and every output step
 
   void save(ByteWriter& out) const;
   void load(ByteReader& in);  // throws InputError on bad data

@@ -71,8 +71,10 @@ void for_each_array(L& l, F&& f) {
   f(l.pos_at_build);
 }
 
-// Sorts `p` by cell and rebuilds `lists` (see the header comment).
+// Sorts `p` by cell and rebuilds `lists` (see the header comment). With
+// `remove` (one flag per slot) the flagged grains are dropped first and the
+// ids renumbered densely in their old order; the others keep their history.
 void rebuild(Particles& p, NeighbourLists& lists, const CellGrid& grid, const Walls& walls, double skin_m,
-             std::ptrdiff_t parallel_min = kParallelMin);
+             std::ptrdiff_t parallel_min = kParallelMin, const std::vector<std::uint8_t>& remove = {});
 
 }  // namespace silo::dem

@@ -47,7 +47,10 @@ struct DemParams {
   int sample_every = 100;                  // steps between samples in the window
   int output_every = 1000;                 // steps between energy rows / progress lines / stop tests
   std::optional<double> band_height_m;     // absent: 2 d
-  std::uint64_t checkpoint_every = 0;      // steps between checkpoints (0: none)
+  std::optional<double>
+      discharge_at_s;  // open the floor outlet then (not before the fill's window ends); absent: none
+  double discharge_time_s = 1.0;       // length of the discharge (s)
+  std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none, or 10 output_every with output.vtk)
 };
 

@@ -52,7 +52,8 @@ struct Particles {
 
   // Appends a solid sphere of radius r (m) and density rho (kg/m^3); id = size().
   void add(const Vec3& x, const Vec3& v, double r, double rho);
-  // Reorders every array so that new slot s holds old slot new_to_old[s].
+  // Reorders every array so that new slot s holds old slot new_to_old[s]
+  // (slots not named are dropped).
   void permute(const std::vector<std::uint32_t>& new_to_old);
 };
 

@@ -11,13 +11,19 @@
 //  * bottom edge (z = 0): shadowed by the floor, never counted;
 //  * top edge and top corners (z = H, the rim): counted (a grain above the rim).
 // The floor is the plane z = 0 under the whole section: grains cannot leave
-// the section sideways, so no containment test is needed. Hoppers and open
-// outlets are not modelled yet (the reader refuses them).
+// the section sideways, so no containment test is needed. A floor outlet
+// (silo.outlet_shape) is closed until discharge opens it; then the floor is
+// the plane less the opening, and a grain whose centre lies over the opening
+// touches the floor at the nearest point of the opening's rim (circle or
+// rectangle edge at z = 0), from above, beside or below. A grain under the
+// plate outside the opening does not touch it (it has fallen through and
+// left). Hoppers are not modelled yet (the set-up refuses them).
 
 #include <cstddef>
 #include <vector>
 
 #include "silo/common/vec.hpp"
+#include "silo/geometry/silo_geometry.hpp"
 #include "silo/geometry/silo_section.hpp"
 
 namespace silo::dem {
@@ -40,6 +46,8 @@ struct Walls {
   std::vector<SideFacet> sides;  // facet index f < sides.size()
   double height_m = 0.0;         // top of the vertical facets
   bool floor = true;             // facet index sides.size() is the floor
+  geometry::Outlet outlet;       // opening in the floor (shape none: none)
+  bool outlet_open = false;      // closed: the floor is whole
 
   std::size_t facet_count() const { return sides.size() + (floor ? 1u : 0u); }
   bool is_floor(std::size_t f) const { return f == sides.size(); }
