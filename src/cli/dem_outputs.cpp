@@ -41,16 +41,22 @@ void VtkSeries::write_frame(const std::filesystem::path& dir, const dem::Engine&
   io::PointCloud c;
   c.points = p.pos;
   std::vector<double> id(p.id.begin(), p.id.end()), force(p.size()), contacts(p.size());
+  // The record of the last recording step: the run records every frame step
+  // and its last one, so it covers the grains; zeros if it does not.
+  const bool recorded = rec.contacts.size() == p.size();
+  std::vector<double> contact_force(p.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     force[i] = p.force[i].norm();
+    if (!recorded) continue;
     contacts[i] = rec.contacts[i];
+    contact_force[i] = rec.contact_force_N[i];
   }
   c.add_scalar("id", std::move(id), true);
   c.add_scalar("radius_m", p.radius);
   c.add_vector("velocity_m_s", p.vel);
   c.add_vector("omega_rad_s", p.omega);
   c.add_scalar("force_N", std::move(force));
-  c.add_scalar("contact_force_N", rec.contact_force_N);
+  c.add_scalar("contact_force_N", std::move(contact_force));
   c.add_scalar("contacts", std::move(contacts), true);
   char name[48];
   std::snprintf(name, sizeof name, "dem_grains_%012llu.vtp", static_cast<unsigned long long>(e.steps()));

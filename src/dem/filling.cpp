@@ -170,8 +170,10 @@ void discharge_iteration(Engine& e, FillState& st, const DemParams& p, double d_
     st.discharge_kg.push_back(e.removed_kg());
   }
   if (open) e.remove_below(-2.0 * d_m);
+  const double end_s = st.discharge_open_s + p.discharge_time_s - 0.5 * dt;
   const bool out = (e.steps() + 1) % static_cast<std::uint64_t>(p.output_every) == 0;
-  e.step(out || record);
+  const bool last = open && e.time_s() + dt >= end_s;  // the final state is a recorded one (frames)
+  e.step(out || record || last);
   if (out) {
     if (h.output) h.output(progress(e, "discharge", d_m));
     if (open) {
@@ -179,9 +181,7 @@ void discharge_iteration(Engine& e, FillState& st, const DemParams& p, double d_
       st.discharge_kg.push_back(e.removed_kg());
     }
   }
-  const bool over =
-      e.time_s() >= st.discharge_open_s + p.discharge_time_s - 0.5 * dt || e.grains().size() == 0;
-  if (open && over) st.phase = FillPhase::done;
+  if (open && (e.time_s() >= end_s || e.grains().size() == 0)) st.phase = FillPhase::done;
 }
 
 }  // namespace

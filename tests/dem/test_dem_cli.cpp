@@ -194,7 +194,7 @@ TEST(DemCli, DischargeWritesItsLogAndNeedsAnOutlet) {
   const auto out = scratch_dir("dem_discharge");
   const std::string outlet = " --set silo.outlet_shape=circle --set silo.outlet_size=0.018";
   auto r = run_silo("dem --quiet --config " + cfg + " --out " + out.string() + outlet +
-                        " --set dem.discharge_at=0 --set dem.discharge_time=0.15",
+                        " --set dem.discharge_at=0 --set dem.discharge_time=0.15 --set output.vtk=true",
                     "dem_discharge");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = slurp_file(out / "dem_discharge.csv");
@@ -205,6 +205,12 @@ TEST(DemCli, DischargeWritesItsLogAndNeedsAnOutlet) {
   EXPECT_LT(left, 45);
   EXPECT_NEAR(out_kg, (45 - left) * grain_kg, 1e-12);
   EXPECT_EQ(s["counts"]["grains"], left);
+  // The last frame holds the grains left.
+  char last[48];
+  std::snprintf(last, sizeof last, "dem_grains_%012llu.vtp",
+                static_cast<unsigned long long>(s["counts"]["steps"].get<std::uint64_t>()));
+  EXPECT_NE(slurp_file(out / last).find("NumberOfPoints=\"" + std::to_string(int(left)) + "\""),
+            std::string::npos);
   r = run_silo("dem --config " + cfg + " --out " + out.string() + " --set dem.discharge_at=0.5",
                "dem_nooutlet");
   EXPECT_EQ(r.status, 2);
