@@ -11,8 +11,13 @@
 //  * bottom edge (z = 0): shadowed by the floor, never counted;
 //  * top edge and top corners (z = H, the rim): counted (a grain above the rim).
 // The floor is the plane z = z_floor under the whole section: grains cannot
-// leave the section sideways, so no containment test is needed; the outlet
-// is closed (filling and settling; discharge is not modelled).
+// leave the section sideways, so no containment test is needed. A floor outlet
+// (silo.outlet_shape) is closed until discharge opens it; then the floor is
+// the plane less the opening, and a grain whose centre lies over the opening
+// touches the floor at the nearest point of the opening's rim (circle or
+// rectangle edge at z_floor), from above, beside or below. A grain under the
+// plate outside the opening does not touch it (it has fallen through and
+// left).
 //
 // A hopper (SiloGeometry::has_hopper) adds one inclined planar facet per
 // section edge below the transition z = 0: the edge at z = 0 joined to the
@@ -59,6 +64,8 @@ struct Walls {
   double height_m = 0.0;            // top of the vertical facets
   double floor_z_m = 0.0;           // the floor: 0, or -hopper height
   bool floor = true;                // the last facet index is the floor
+  geometry::Outlet outlet;          // opening in the floor (shape none: none)
+  bool outlet_open = false;         // closed: the floor is whole
 
   std::size_t facet_count() const { return sides.size() + hopper.size() + (floor ? 1u : 0u); }
   bool is_floor(std::size_t f) const { return f == sides.size() + hopper.size(); }
