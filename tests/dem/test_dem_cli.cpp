@@ -216,6 +216,13 @@ TEST(DemCli, DischargeWritesItsLogAndNeedsAnOutlet) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("dem.discharge_at = 0.5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the silo has no outlet to open"), std::string::npos) << r.err;
+  // Discharge through a hopper is not modelled: refused, naming the key.
+  r = run_silo("dem --config " + cfg + " --out " + out.string() + outlet +
+                   " --set silo.hopper_height=0.02 --set silo.hopper_outlet=0.02 --set dem.discharge_at=0.5",
+               "dem_hopper_discharge");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dem.discharge_at = 0.5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("discharge through a hopper is not modelled"), std::string::npos) << r.err;
 }
 
 TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {
