@@ -56,7 +56,9 @@ std::string state_bytes(const Engine& e, const FillState& st) {
 
 // Runs p straight through, saving the state at every checkpoint; then, for
 // each checkpoint, a new engine built from the same set-up is loaded with it
-// and run to the end on 2 threads. Every array of the final states
+// and run to the end with 2 OpenMP threads (loops over fewer than 512 grains
+// run serially: the thread-count independence itself is
+// Engine.DeterministicRunToRunAndAcrossThreadCounts). Every array of the final states
 // (positions, velocities, spins, forces, contact histories, lists, records,
 // energy accumulators, band sums, insertion RNG) must agree byte for byte.
 // Returns the phases the checkpoints were taken in.

@@ -3,6 +3,7 @@
 // conserves mass, flows steadily at Beverloo's rate and balances its energy.
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -98,21 +99,28 @@ DemParams discharge_params() {
   p.grains = 600;
   p.law.youngs_modulus_Pa = 5e6;  // dt = 13.5 us; Beverloo's rate does not depend on stiffness
   p.law.restitution = 0.3;
-  p.settle_time_s = 0.3;
-  p.max_time_s = 0.6;
+  // The fill stops on the time limit at 0.35 s, nearly at rest (E_kin ~
+  // 1e-4 N m g d): enough for the flow, and a third cheaper under ASan than
+  // waiting for the 1e-5 of "settled".
+  p.settle_time_s = 0.2;
+  p.max_time_s = 0.35;
   p.average_time_s = 0.005;
   p.output_every = 200;
   p.discharge_at_s = 0.0;  // as soon as the fill is measured
-  p.discharge_time_s = 0.25;
+  p.discharge_time_s = 0.2;
   return p;
 }
 
 TEST(Discharge, ConservesMassFlowsSteadilyAtBeverloosRate) {
   // 600 grains settled in a 10 d square silo, a 6 d circular outlet opened.
-  // Measured: 0.134 kg/s against Beverloo's 0.136 (rho_b = rho_s phi_bulk),
-  // fit R^2 0.995. Beverloo's C = 0.58 and k = 1.5 are a fit to experiments
+  // Measured: 0.131 kg/s against Beverloo's 0.137 (rho_b = rho_s phi_bulk),
+  // fit R^2 0.996. Beverloo's C = 0.58 and k = 1.5 are a fit to experiments
   // (C = 0.5-0.65 in the literature) and a 10 d silo is narrow for a 6 d
   // outlet: 0.7-1.3 x Beverloo is the tolerance.
+  // One thread: the result does not depend on it (Engine.Deterministic...),
+  // and libgomp's spinning barriers make 2 threads 10x slower when the
+  // machine is shared (ctest -j2 on 2 cores).
+  omp_set_num_threads(1);
   geometry::SiloGeometry g{geometry::make_square(10 * kD), 0.1};
   g.outlet.shape = geometry::OutletShape::circle;
   g.outlet.size_m = 6 * kD;
@@ -122,7 +130,7 @@ TEST(Discharge, ConservesMassFlowsSteadilyAtBeverloosRate) {
   FillState st;
   run_filling(se.engine, st, p, kD, g.section.area_m2(), FillHooks{});
   ASSERT_EQ(st.phase, FillPhase::done);
-  ASSERT_EQ(st.stop, StopReason::settled);
+  ASSERT_LT(st.at_stop.kinetic_ratio, 1e-3);
   const Particles& left = se.engine.grains();
   // Mass: what left plus what is left is what was there.
   const double in_silo = std::accumulate(left.mass.begin(), left.mass.end(), 0.0);
