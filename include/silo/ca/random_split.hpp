@@ -64,8 +64,8 @@ inline bool accept_tripod(const ContactSet& c, const double tau[3], double det, 
 }
 
 // Uniform on the union of [lo1, hi1] (if ok1) and [lo2, hi2] (if ok2), from
-// 21 bits of `bits`; false if both are empty.
-inline bool uniform_on_union(std::uint64_t bits, int field, bool ok1, double lo1, double hi1, bool ok2,
+// 21 bits of `bits`; at least one of them must be non-empty.
+inline void uniform_on_union(std::uint64_t bits, int field, bool ok1, double lo1, double hi1, bool ok2,
                              double lo2, double hi2, double& x) {
   // An empty interval gets length 0; overlapping ones merge into one.
   const double len1 = ok1 ? hi1 - lo1 : 0.0, len2 = ok2 ? hi2 - lo2 : 0.0;
@@ -74,7 +74,6 @@ inline bool uniform_on_union(std::uint64_t bits, int field, bool ok1, double lo1
   const double total = merge ? mhi - mlo : len1 + len2;
   const double u = uniform21(bits, field, 0.0, total);
   x = merge ? mlo + u : (u < len1 ? lo1 + u : lo2 + (u - len1));
-  return ok1 | ok2;
 }
 
 // The `random` split's sampler on three contacts (split_rules.hpp): j is the
@@ -96,12 +95,14 @@ inline bool random_tripod_draws(const Vec3& F, const ContactSet& c, Rng& rng, in
   const auto Ej_in_p = [&](double tq, double& lo, double& hi) {
     return clip_linear(sg * (L.P[j] + L.R[j] * tq), sg * (L.Q[j] + L.S[j] * tq), lo, hi);
   };
+  // tau_p's admissible set does not depend on the draw
+  double lo1 = c.tau_lo[p], hi1 = c.tau_hi[p], lo2 = lo1, hi2 = hi1;
+  const bool ok1 = Ej_in_p(c.tau_lo[q], lo1, hi1), ok2 = Ej_in_p(c.tau_hi[q], lo2, hi2);
+  if (!(ok1 || ok2)) return false;
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const std::uint64_t bits = rng.next();
     double tau[3];
-    double lo1 = c.tau_lo[p], hi1 = c.tau_hi[p], lo2 = lo1, hi2 = hi1;
-    const bool ok1 = Ej_in_p(c.tau_lo[q], lo1, hi1), ok2 = Ej_in_p(c.tau_hi[q], lo2, hi2);
-    if (!uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, tau[p])) return false;
+    uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, tau[p]);
     double lo = c.tau_lo[q], hi = c.tau_hi[q];
     if (!clip_linear(sg * (L.P[j] + L.Q[j] * tau[p]), sg * (L.R[j] + L.S[j] * tau[p]), lo, hi)) continue;
     tau[q] = uniform21(bits, 1, lo, hi);

@@ -94,18 +94,17 @@ SplitResult split_relaxed(const Vec3& F, const ContactSet& c, double& factor);
 // FCC tripod never needs more than |F| on one contact.
 inline constexpr double max_amplification = 3.0;
 
-// `random`: a random exact split (random_split.hpp has the samplers). First
-// DESIGN's plain draw: the mobilised friction tau_j of each contact uniformly
-// inside its limit [tau_lo_j, tau_hi_j], the magnitudes a_j solved exactly,
-// accepted if no contact pulls and none carries more than max_amplification
-// |F|. Loads tilted toward the edge of the admissible cone refuse most plain
-// draws (a tenth of the sites need more than ten), so a refused draw is
-// followed by sequential draws: the contacts in a random order, each tau
-// uniform within the interval that keeps the no-tension conditions already
-// fixed satisfiable (they are bilinear in pairs of tau), at most `max_tries`
-// times, then the `friction` rule (`fell_back`). Randomness only ever chooses
-// among exact solutions. With six supports: random tau_j and random weights
-// w_j in (0, 1], then the weighted least-squares split a = W D^T (D W D^T)^-1 F
+// `random`: a random exact split (random_split.hpp has the sampler). With
+// three contacts: the contact j with the smallest frictionless share has the
+// binding no-tension condition, which does not involve tau_j; the mobilised
+// friction of the next contact is drawn uniformly over the values for which
+// that condition can still hold, then the next within what it allows, then
+// tau_j within what the other two conditions allow; the magnitudes are solved
+// exactly, and a draw that still fails (round-off, or a contact above
+// max_amplification |F|) is redrawn, at most `max_tries` times, then the
+// `friction` rule is used (`fell_back`). Randomness only ever chooses among
+// exact solutions. With six supports: random tau_j and random weights w_j in
+// (0, 1], then the weighted least-squares split a = W D^T (D W D^T)^-1 F
 // among the exact solutions.
 SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_tries, bool& fell_back);
 

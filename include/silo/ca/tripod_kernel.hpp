@@ -39,16 +39,18 @@ class TripodKernel {
     const double d01 = c0 - c1, d02 = c0 - c2, d12 = c1 - c2;
     const double g = g_, h = h_, mu = mu_;
     const double cap2 = max_amplification * max_amplification * F.squaredNorm();
+    // tau_1 such that G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B):
+    // the same for every draw
+    double lo1 = -mu, hi1 = mu, lo2 = -mu, hi2 = mu;
+    const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
+    const double Am = c0 * em - g * d02 * mu, Ap = c0 * ep + g * d02 * mu;
+    const bool ok1 = clip_linear(Am, h * Am + g * d01 * em, lo1, hi1);
+    const bool ok2 = clip_linear(Ap, h * Ap + g * d01 * ep, lo2, hi2);
+    if (!(ok1 || ok2)) return false;  // the load lies outside every admissible split
     for (int attempt = 0; attempt < max_tries; ++attempt) {
       const std::uint64_t bits = rng.next();
-      // tau_1 such that G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B)
-      double lo1 = -mu, hi1 = mu, lo2 = -mu, hi2 = mu;
-      const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
-      const double Am = c0 * em - g * d02 * mu, Ap = c0 * ep + g * d02 * mu;
-      const bool ok1 = clip_linear(Am, h * Am + g * d01 * em, lo1, hi1);
-      const bool ok2 = clip_linear(Ap, h * Ap + g * d01 * ep, lo2, hi2);
       double t1 = 0.0;
-      if (!uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, t1)) return false;
+      uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, t1);
       const double e1 = 1.0 + h * t1;
       // tau_2 within G_0 >= 0
       double lo = -mu, hi = mu;
