@@ -1,7 +1,15 @@
 add_library(silo_ca
   split_rules.cpp
+  tripod_kernel.cpp
   lattice.cpp
   automaton.cpp
   ensemble.cpp)
 add_library(silo::ca ALIAS silo_ca)
 target_link_libraries(silo_ca PUBLIC silo::common silo::geometry PRIVATE OpenMP::OpenMP_CXX)
+# The random sampler's block loop is cloned for AVX2 and AVX-512 and shares
+# its inline draw with the scalar loop: no code may fuse multiply-adds, so the
+# numbers are the same on every machine and with any -march.
+target_compile_options(silo_ca PRIVATE -ffp-contract=off)
+# The block loop vectorises only if its selects may evaluate both sides:
+# -fno-trapping-math (no FP traps are enabled; the values are unchanged).
+set_source_files_properties(tripod_kernel.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace silo::ca {
 namespace {
@@ -62,7 +63,7 @@ class Sweep {
         sweep_runs<Rule::friction>(k, ph, sums);
         break;
       case Rule::random:
-        sweep_runs<Rule::random>(k, ph, sums);
+        sweep_runs_random(k, ph, sums);
         break;
       case Rule::qmodel:
         sweep_runs<Rule::qmodel>(k, ph, sums);
@@ -116,28 +117,62 @@ class Sweep {
             continue;
           }
         }
-        if constexpr (R == Rule::random) {
-          Vec3 f[3];
-          if (kernel_.random(F, rng_, par_.random_max_tries, f)) {
-            add_to(nxt, t0, f[0]);
-            add_to(nxt, t0 - 1, f[1]);
-            add_to(nxt, t2, f[2]);
-            continue;
-          }
-          ++counters_.random_fallbacks;
-          SplitResult s = split_friction(F, contacts);
-          if (!s.ok) s = infeasible(F, contacts);
-          add_to(nxt, t0, s.f[0]);
-          add_to(nxt, t0 - 1, s.f[1]);
-          add_to(nxt, t2, s.f[2]);
-          continue;
-        }
         const SplitResult s = split(F, contacts);
         add_to(nxt, t0, s.f[0]);
         add_to(nxt, t0 - 1, s.f[1]);
         add_to(nxt, t2, s.f[2]);
       }
     }
+  }
+
+  // Interior sites, `random` rule: blocks of sites take their first draw
+  // together (TripodKernel::first_draws); a rejected one is redrawn alone.
+  // The random numbers are drawn in site order, so a run is reproducible.
+  void sweep_runs_random(int k, const Phase& ph, LayerSums& sums) {
+    const int p = k % 3;
+    double* cur = cur_.data();
+    double* nxt = nxt_.data();
+    TripodKernel::Block& b = *block_;
+    for (const Run& run : ph.runs) {
+      for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
+        const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
+        int n = 0;
+        for (std::int32_t c = first; c < last; ++c) {
+          Vec3 F;
+          if (!take_load(k, p, c, cur, sums, F)) continue;
+          b.cell[n] = c;
+          b.fx[n] = F.x();
+          b.fy[n] = F.y();
+          b.fz[n] = F.z();
+          const std::uint64_t bits = rng_.next();
+          for (int m = 0; m < 3; ++m) b.r[m][n] = unit21(bits, m);
+          ++n;
+        }
+        kernel_.first_draws(b, n);
+        for (int i = 0; i < n; ++i) {
+          Vec3 f[3];
+          if (b.accepted[i] == 0.0)
+            redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), f);
+          else
+            kernel_.forces(b, i, f);
+          const std::int32_t t0 = run.sup0 + (b.cell[i] - run.begin), t2 = run.sup2 + (b.cell[i] - run.begin);
+          add_to(nxt, t0, f[0]);
+          add_to(nxt, t0 - 1, f[1]);
+          add_to(nxt, t2, f[2]);
+        }
+      }
+    }
+  }
+
+  // An interior site whose first draw was rejected: the remaining draws,
+  // then the deterministic friction split, then the relaxed one.
+  void redraw(const Vec3& F, Vec3* f) {
+    if (kernel_.random(F, rng_, par_.random_max_tries - 1, f)) return;
+    ++counters_.random_fallbacks;
+    const ContactSet& contacts = lat_.interior_contacts();
+    SplitResult s = split_friction(F, contacts);
+    if (!s.ok) s = infeasible(F, contacts);
+    for (int j = 0; j < 3; ++j) f[j] = s.f[j];
   }
 
   // The load a site passes down (received + own weight); clears the cell for
@@ -277,6 +312,7 @@ class Sweep {
   const CaRunOptions& opt_;
   Rng rng_;
   TripodKernel kernel_;
+  std::unique_ptr<TripodKernel::Block> block_ = std::make_unique<TripodKernel::Block>();
   CaCounters counters_;
   std::vector<double> cur_, nxt_;
   std::array<std::vector<std::int32_t>, 3> appear_;

@@ -1,7 +1,6 @@
 #include "silo/ca/split_rules.hpp"
 
 #include "silo/ca/random_split.hpp"
-#include "silo/ca/tripod_kernel.hpp"
 
 #include <cmath>
 #include <limits>
@@ -58,22 +57,6 @@ void ContactSet::add(const Vec3& normal, double friction) {
       det_coef[4 + m] = t[0].dot(pair_cross[m]);
     }
     orientation = n[0].dot(n[1].cross(n[2])) > 0.0 ? 1.0 : -1.0;
-  }
-}
-
-TripodKernel::TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse) : n_inverse_(n_inverse) {
-  if (c.count != 3) throw std::logic_error("TripodKernel: three contacts expected");
-  mu_ = c.tau_hi[0];
-  const Vec3 m0 = n_inverse * c.t[0];
-  g_ = m0.y();
-  h_ = m0.x() - g_;
-  for (int j = 0; j < 3; ++j) {
-    n_[j] = c.n[j];
-    t_[j] = c.t[j];
-    Vec3 expected = Vec3::Constant(g_);
-    expected[j] += h_;
-    if (!((n_inverse * c.t[j] - expected).norm() <= 1e-12) || c.tau_lo[j] != -mu_ || c.tau_hi[j] != mu_)
-      throw std::logic_error("TripodKernel: the tripod is not symmetric");
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "silo/ca/random_split.hpp"
 #include "silo/ca/split_rules.hpp"
@@ -147,6 +148,53 @@ TEST(SplitRules, InteriorKernelMatchesTheGenericSampler) {
     expect_valid(F, c, s, "kernel");
   }
   EXPECT_GT(accepted, 15000);  // tilts beyond ~1.4 leave the cone of phi = 30 deg
+}
+
+// The automaton takes every site's first draw in vectorised blocks (an
+// AVX2 or AVX-512 clone where the machine has one): from the same random
+// bits a block entry must be the scalar kernel's first draw, bit for bit, so
+// that results do not depend on the instruction set. 61 loads per block, not
+// a multiple of any vector width, to cover the loop's tail.
+TEST(SplitRules, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
+  const ContactSet c = tripod(mu30);
+  Eigen::Matrix3d N;
+  for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
+  const TripodKernel kernel(c, N.inverse());
+  auto b = std::make_unique<TripodKernel::Block>();
+  Rng load_rng(5), bits_rng(6);
+  int accepted = 0, rejected = 0;
+  for (int block = 0; block < 300; ++block) {
+    const int n = 61;
+    Rng replay = bits_rng;
+    Vec3 F[61];
+    for (int i = 0; i < n; ++i) {
+      const double az = load_rng.uniform(0, 2 * pi), tilt = load_rng.uniform(0, 1.6);
+      F[i] = Vec3(tilt * std::cos(az), tilt * std::sin(az), -load_rng.uniform(0.5, 2.0));
+      b->fx[i] = F[i].x();
+      b->fy[i] = F[i].y();
+      b->fz[i] = F[i].z();
+      const std::uint64_t bits = bits_rng.next();
+      for (int m = 0; m < 3; ++m) b->r[m][i] = unit21(bits, m);
+    }
+    kernel.first_draws(*b, n);
+    for (int i = 0; i < n; ++i) {
+      Vec3 fs[3], fb[3];
+      Rng one = replay;
+      replay.next();
+      const bool ok = kernel.random(F[i], one, 1, fs);
+      ASSERT_EQ(ok, b->accepted[i] == 1.0) << "block " << block << " load " << i;
+      if (!ok) {
+        ++rejected;
+        continue;
+      }
+      ++accepted;
+      kernel.forces(*b, i, fb);
+      for (int m = 0; m < 3; ++m)
+        for (int x = 0; x < 3; ++x) ASSERT_EQ(fs[m][x], fb[m][x]) << "block " << block << " load " << i;
+    }
+  }
+  EXPECT_GT(accepted, 10000);
+  EXPECT_GT(rejected, 100);  // loads beyond the cone are in the sample
 }
 
 TEST(SplitRules, RandomRuleIsReproducibleFromTheSeed) {

@@ -34,15 +34,20 @@ inline double tripod_det(const ContactSet& c, const double tau[3]) {
          tau[0] * (D[4] + tau[1] * D[5] + tau[2] * (D[6] + tau[1] * D[7]));
 }
 
-// Uniform in [lo, hi) from 21 random bits (a resolution of 5e-7 of the
-// range, far below any physical meaning): one 64-bit draw gives three.
+// 21 random bits as a uniform in [0, 1) (a resolution of 5e-7, far below
+// any physical meaning): one 64-bit draw gives three.
+[[gnu::always_inline]] inline double unit21(std::uint64_t bits, int field) {
+  return static_cast<double>(static_cast<std::int32_t>((bits >> (21 * field)) & 0x1FFFFF)) * 0x1.0p-21;
+}
+// Uniform in [lo, hi) from r uniform in [0, 1).
+[[gnu::always_inline]] inline double uniform_in(double r, double lo, double hi) { return lo + (hi - lo) * r; }
 inline double uniform21(std::uint64_t bits, int field, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>((bits >> (21 * field)) & 0x1FFFFF) * 0x1.0p-21);
+  return uniform_in(unit21(bits, field), lo, hi);
 }
 
 // [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. Written
 // without branches on the data: the signs are unpredictable in the hot loop.
-inline bool clip_linear(double c0, double c1, double& lo, double& hi) {
+[[gnu::always_inline]] inline bool clip_linear(double c0, double c1, double& lo, double& hi) {
   const double x = -c0 / c1;  // +-inf or nan for c1 = 0: not used then
   lo = c1 > 0.0 ? std::max(lo, x) : lo;
   hi = c1 < 0.0 ? std::min(hi, x) : hi;
@@ -64,16 +69,16 @@ inline bool accept_tripod(const ContactSet& c, const double tau[3], double det, 
 }
 
 // Uniform on the union of [lo1, hi1] (if ok1) and [lo2, hi2] (if ok2), from
-// 21 bits of `bits`; at least one of them must be non-empty.
-inline void uniform_on_union(std::uint64_t bits, int field, bool ok1, double lo1, double hi1, bool ok2,
-                             double lo2, double hi2, double& x) {
+// r uniform in [0, 1); at least one of them must be non-empty.
+[[gnu::always_inline]] inline double uniform_on_union(double r, bool ok1, double lo1, double hi1, bool ok2,
+                                                      double lo2, double hi2) {
   // An empty interval gets length 0; overlapping ones merge into one.
   const double len1 = ok1 ? hi1 - lo1 : 0.0, len2 = ok2 ? hi2 - lo2 : 0.0;
   const bool merge = ok1 & ok2 & (std::max(lo1, lo2) <= std::min(hi1, hi2));
   const double mlo = std::min(lo1, lo2), mhi = std::max(hi1, hi2);
   const double total = merge ? mhi - mlo : len1 + len2;
-  const double u = uniform21(bits, field, 0.0, total);
-  x = merge ? mlo + u : (u < len1 ? lo1 + u : lo2 + (u - len1));
+  const double u = total * r;
+  return merge ? mlo + u : (u < len1 ? lo1 + u : lo2 + (u - len1));
 }
 
 // The `random` split's sampler on three contacts (split_rules.hpp): j is the
@@ -102,7 +107,7 @@ inline bool random_tripod_draws(const Vec3& F, const ContactSet& c, Rng& rng, in
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const std::uint64_t bits = rng.next();
     double tau[3];
-    uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, tau[p]);
+    tau[p] = uniform_on_union(unit21(bits, 0), ok1, lo1, hi1, ok2, lo2, hi2);
     double lo = c.tau_lo[q], hi = c.tau_hi[q];
     if (!clip_linear(sg * (L.P[j] + L.Q[j] * tau[p]), sg * (L.R[j] + L.S[j] * tau[p]), lo, hi)) continue;
     tau[q] = uniform21(bits, 1, lo, hi);

@@ -13,7 +13,14 @@
 //   G_j = c_j e_k e_l + g [(c_j - c_k) tau_k e_l + (c_j - c_l) tau_l e_k]
 //   det = e_0 e_1 e_2 + g (tau_0 e_1 e_2 + tau_1 e_0 e_2 + tau_2 e_0 e_1).
 // G_j does not depend on tau_j and is linear in each other tau: a draw costs
-// some thirty multiplications and no division unless it is accepted.
+// some thirty multiplications and one division.
+//
+// A draw is a chain of four dependent divisions, so one site at a time is
+// latency-bound. The automaton therefore makes every site's first draw for a
+// block of sites at once (first_draws: branch-free, vectorised, with an AVX2
+// or AVX-512 clone chosen at run time) and runs the scalar loop only for the
+// rare rejected draw. Both use the same inline draw, with no FMA contraction,
+// so the numbers do not depend on the instruction set.
 
 #include <cstdint>
 
@@ -28,61 +35,142 @@ class TripodKernel {
   // symmetric in the sense above.
   TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse);
 
+  // Loads and random numbers in, one first draw per load out; SoA so that
+  // first_draws vectorises. a and tau are per contact (not relabelled).
+  static constexpr int block_size = 64;
+  struct Block {
+    alignas(64) double fx[block_size], fy[block_size], fz[block_size];
+    alignas(64) double r[3][block_size];
+    alignas(64) double a[3][block_size], tau[3][block_size];
+    alignas(64) double accepted[block_size];  // 1 or 0
+    std::int32_t cell[block_size];
+  };
+
+  // One draw for each of the first n loads of b (r: three uniforms in [0, 1)
+  // per load); accepted[i] = 1 with a, tau filled if it is admissible.
+  void first_draws(Block& b, int n) const;
+
+  // The contact forces of an accepted block entry.
+  void forces(const Block& b, int i, Vec3* f) const {
+    for (int m = 0; m < 3; ++m) f[m] = b.a[m][i] * (n_[m] + b.tau[m][i] * t_[m]);
+  }
+
   // True with f[0..2] filled if a draw was accepted within max_tries.
   bool random(const Vec3& F, Rng& rng, int max_tries, Vec3* f) const {
-    const Vec3 cv = n_inverse_ * F;
-    // The tripod is symmetric under a cyclic relabelling, so the contact
-    // with the smallest share is relabelled 0 (then p = 1, q = 2) and every
-    // index below is a constant the compiler keeps in registers.
-    const int j = cv.x() <= cv.y() ? (cv.x() <= cv.z() ? 0 : 2) : (cv.y() <= cv.z() ? 1 : 2);
-    const double c0 = cv[j], c1 = cv[(j + 1) % 3], c2 = cv[(j + 2) % 3];
-    const double d01 = c0 - c1, d02 = c0 - c2, d12 = c1 - c2;
-    const double g = g_, h = h_, mu = mu_;
-    const double cap2 = max_amplification * max_amplification * F.squaredNorm();
-    // tau_1 such that G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B):
-    // the same for every draw
-    double lo1 = -mu, hi1 = mu, lo2 = -mu, hi2 = mu;
-    const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
-    const double Am = c0 * em - g * d02 * mu, Ap = c0 * ep + g * d02 * mu;
-    const bool ok1 = clip_linear(Am, h * Am + g * d01 * em, lo1, hi1);
-    const bool ok2 = clip_linear(Ap, h * Ap + g * d01 * ep, lo2, hi2);
-    if (!(ok1 || ok2)) return false;  // the load lies outside every admissible split
+    const Relabel rl = shares(F.x(), F.y(), F.z());
+    const Prep pr = prepare(rl);
+    if (!(pr.ok1 || pr.ok2)) return false;  // the load lies outside every admissible split
+    const double cap2 = amplification_cap2(F.x(), F.y(), F.z());
     for (int attempt = 0; attempt < max_tries; ++attempt) {
       const std::uint64_t bits = rng.next();
-      double t1 = 0.0;
-      uniform_on_union(bits, 0, ok1, lo1, hi1, ok2, lo2, hi2, t1);
-      const double e1 = 1.0 + h * t1;
-      // tau_2 within G_0 >= 0
-      double lo = -mu, hi = mu;
-      const double A0 = c0 * e1 + g * d01 * t1;
-      if (!clip_linear(A0, h * A0 + g * d02 * e1, lo, hi)) continue;
-      const double t2 = uniform21(bits, 1, lo, hi), e2 = 1.0 + h * t2;
-      // tau_0 within G_1 >= 0 (tau_2 fixed) and G_2 >= 0 (tau_1 fixed)
-      lo = -mu;
-      hi = mu;
-      const double A1 = c1 * e2 + g * d12 * t2, A2 = c2 * e1 - g * d12 * t1;
-      if (!clip_linear(A1, h * A1 - g * d01 * e2, lo, hi) || !clip_linear(A2, h * A2 - g * d02 * e1, lo, hi))
-        continue;
-      const double t0 = uniform21(bits, 2, lo, hi), e0 = 1.0 + h * t0;
-      const double e12 = e1 * e2, e02 = e0 * e2, e01 = e0 * e1;
-      const double det = e0 * e12 + g * (t0 * e12 + t1 * e02 + t2 * e01);
-      const double G0 = c0 * e12 + g * (d01 * t1 * e2 + d02 * t2 * e1);
-      const double G1 = c1 * e02 + g * (d12 * t2 * e0 - d01 * t0 * e2);
-      const double G2 = c2 * e01 - g * (d02 * t0 * e1 + d12 * t1 * e0);
-      if (!(det > 0.0) || G0 < 0.0 || G1 < 0.0 || G2 < 0.0) continue;
-      const double inv = 1.0 / det;
-      const double a0 = G0 * inv, a1 = G1 * inv, a2 = G2 * inv;
-      if (a0 * a0 * (1.0 + t0 * t0) > cap2 || a1 * a1 * (1.0 + t1 * t1) > cap2 ||
-          a2 * a2 * (1.0 + t2 * t2) > cap2)
-        continue;
-      const int k = (j + 1) % 3, l = (j + 2) % 3;
-      f[j] = a0 * (n_[j] + t0 * t_[j]);
-      f[k] = a1 * (n_[k] + t1 * t_[k]);
-      f[l] = a2 * (n_[l] + t2 * t_[l]);
+      double a[3], tau[3];
+      if (!draw(pr, unit21(bits, 0), unit21(bits, 1), unit21(bits, 2), cap2, a, tau)) continue;
+      for (int m = 0; m < 3; ++m) {
+        const double am = rl.back(m, a), tm = rl.back(m, tau);
+        f[m] = am * (n_[m] + tm * t_[m]);
+      }
       return true;
     }
     return false;
   }
+
+  // The parts of a draw, inline and branch-free so that first_draws can
+  // vectorise them (public for the clone in tripod_kernel.cpp).
+
+  // The tripod is symmetric under a cyclic relabelling, so the contact with
+  // the smallest share is relabelled 0 (then 1 and 2 follow cyclically):
+  // written as selects, not an index, to vectorise.
+  struct Relabel {
+    bool is0, is1;  // the smallest share is contact 0 / 1 (else 2)
+    double c0, c1, c2;
+    [[gnu::always_inline]] Relabel(double cx, double cy, double cz) {
+      const bool b01 = cx <= cy, b02 = cx <= cz, b12 = cy <= cz;
+      is0 = b01 & b02;
+      is1 = !b01 & b12;
+      c0 = is0 ? cx : (is1 ? cy : cz);
+      c1 = is0 ? cy : (is1 ? cz : cx);
+      c2 = is0 ? cz : (is1 ? cx : cy);
+    }
+    // The value of contact m from relabelled values v.
+    [[gnu::always_inline]] double back(int m, const double* v) const {
+      const int s0 = m, s1 = (m + 2) % 3, s2 = (m + 1) % 3;  // relabelled index if j = 0, 1, 2
+      return is0 ? v[s0] : (is1 ? v[s1] : v[s2]);
+    }
+  };
+
+  // The frictionless split c = N^-1 F, relabelled; and the cap on |f_j|^2.
+  // Spelled out so that the scalar and the vector code round alike.
+  [[gnu::always_inline]] Relabel shares(double fx, double fy, double fz) const {
+    const auto& N = n_inverse_;
+    return Relabel(N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz, N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz,
+                   N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz);
+  }
+  [[gnu::always_inline]] static double amplification_cap2(double fx, double fy, double fz) {
+    return max_amplification * max_amplification * (fx * fx + fy * fy + fz * fz);
+  }
+
+  // What does not depend on the draw: the admissible set of tau_1, the
+  // values for which G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B).
+  struct Prep {
+    double c0, c1, c2, d01, d02, d12;
+    double lo1, hi1, lo2, hi2;
+    bool ok1, ok2;
+  };
+  [[gnu::always_inline]] Prep prepare(const Relabel& rl) const {
+    Prep p;
+    p.c0 = rl.c0;
+    p.c1 = rl.c1;
+    p.c2 = rl.c2;
+    p.d01 = p.c0 - p.c1;
+    p.d02 = p.c0 - p.c2;
+    p.d12 = p.c1 - p.c2;
+    const double g = g_, h = h_, mu = mu_;
+    p.lo1 = -mu, p.hi1 = mu, p.lo2 = -mu, p.hi2 = mu;
+    const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
+    const double Am = p.c0 * em - g * p.d02 * mu, Ap = p.c0 * ep + g * p.d02 * mu;
+    p.ok1 = clip_linear(Am, h * Am + g * p.d01 * em, p.lo1, p.hi1);
+    p.ok2 = clip_linear(Ap, h * Ap + g * p.d01 * ep, p.lo2, p.hi2);
+    return p;
+  }
+
+  // One draw from three uniforms in [0, 1): relabelled magnitudes a and
+  // mobilised frictions tau; true if admissible (no tension, within the cap).
+  // tau_1 over its admissible set, tau_2 within G_0 >= 0, tau_0 within
+  // G_1 >= 0 (tau_2 fixed) and G_2 >= 0 (tau_1 fixed).
+  [[gnu::always_inline]] bool draw(const Prep& p, double r0, double r1, double r2, double cap2, double* a,
+                                   double* tau) const {
+    const double g = g_, h = h_, mu = mu_;
+    const double t1 = uniform_on_union(r0, p.ok1, p.lo1, p.hi1, p.ok2, p.lo2, p.hi2);
+    const double e1 = 1.0 + h * t1;
+    double lo = -mu, hi = mu;
+    const double A0 = p.c0 * e1 + g * p.d01 * t1;
+    bool ok = (p.ok1 | p.ok2) & clip_linear(A0, h * A0 + g * p.d02 * e1, lo, hi);
+    const double t2 = uniform_in(r1, lo, hi), e2 = 1.0 + h * t2;
+    lo = -mu;
+    hi = mu;
+    const double A1 = p.c1 * e2 + g * p.d12 * t2, A2 = p.c2 * e1 - g * p.d12 * t1;
+    ok &= clip_linear(A1, h * A1 - g * p.d01 * e2, lo, hi);
+    ok &= clip_linear(A2, h * A2 - g * p.d02 * e1, lo, hi);
+    const double t0 = uniform_in(r2, lo, hi), e0 = 1.0 + h * t0;
+    const double e12 = e1 * e2, e02 = e0 * e2, e01 = e0 * e1;
+    const double det = e0 * e12 + g * (t0 * e12 + t1 * e02 + t2 * e01);
+    const double G0 = p.c0 * e12 + g * (p.d01 * t1 * e2 + p.d02 * t2 * e1);
+    const double G1 = p.c1 * e02 + g * (p.d12 * t2 * e0 - p.d01 * t0 * e2);
+    const double G2 = p.c2 * e01 - g * (p.d02 * t0 * e1 + p.d12 * t1 * e0);
+    ok &= (det > 0.0) & (G0 >= 0.0) & (G1 >= 0.0) & (G2 >= 0.0);
+    const double inv = 1.0 / det;
+    a[0] = G0 * inv;
+    a[1] = G1 * inv;
+    a[2] = G2 * inv;
+    tau[0] = t0;
+    tau[1] = t1;
+    tau[2] = t2;
+    ok &= (a[0] * a[0] * (1.0 + t0 * t0) <= cap2) & (a[1] * a[1] * (1.0 + t1 * t1) <= cap2) &
+          (a[2] * a[2] * (1.0 + t2 * t2) <= cap2);
+    return ok;
+  }
+
+  const Eigen::Matrix3d& n_inverse() const { return n_inverse_; }
 
  private:
   Eigen::Matrix3d n_inverse_;
