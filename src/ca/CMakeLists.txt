@@ -10,6 +10,7 @@ target_link_libraries(silo_ca PUBLIC silo::common silo::geometry PRIVATE OpenMP:
 # its inline draw with the scalar loop: no code may fuse multiply-adds, so the
 # numbers are the same on every machine and with any -march.
 target_compile_options(silo_ca PRIVATE -ffp-contract=off)
-# The block loop vectorises only if its selects may evaluate both sides:
-# -fno-trapping-math (no FP traps are enabled; the values are unchanged).
-set_source_files_properties(tripod_kernel.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The block loops vectorise only if their selects may evaluate both sides and
+# sqrt need not set errno: -fno-trapping-math -fno-math-errno (no FP traps
+# are enabled and no argument is negative; the values are unchanged).
+set_source_files_properties(tripod_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

@@ -57,16 +57,14 @@ class Sweep {
     LayerSums sums;
     switch (par_.rule) {
       case Rule::normal:
-        sweep_runs<Rule::normal>(k, ph, sums);
+        sweep_blocks<Rule::normal>(k, ph, sums);
         break;
       case Rule::friction:
-        sweep_runs<Rule::friction>(k, ph, sums);
+      case Rule::qmodel:
+        sweep_runs(k, ph, sums);
         break;
       case Rule::random:
-        sweep_runs_random(k, ph, sums);
-        break;
-      case Rule::qmodel:
-        sweep_runs<Rule::qmodel>(k, ph, sums);
+        sweep_blocks<Rule::random>(k, ph, sums);
         break;
     }
     sweep_six(k, ph, sums);
@@ -88,35 +86,18 @@ class Sweep {
     return par_.grain_weight_N;
   }
 
-  // Interior sites: three material supports at constant offsets.
-  template <Rule R>
+  // Interior sites, `friction` and `qmodel`: three material supports at
+  // constant offsets.
   void sweep_runs(int k, const Phase& ph, LayerSums& sums) {
     const int p = k % 3;
     double* cur = cur_.data();
     double* nxt = nxt_.data();
-    const auto& n = lat_.support_normals();
-    const Eigen::Matrix3d& Ninv = lat_.normal_inverse();
     const ContactSet& contacts = lat_.interior_contacts();
     for (const Run& run : ph.runs) {
       for (std::int32_t c = run.begin; c < run.end; ++c) {
-        const double w = weight_of(k, p, c);
-        const Vec3 F = load_at(cur, c) - Vec3(0, 0, w);
-        clear(cur, c);
-        if (w == 0.0 && F.z() == 0.0 && F.x() == 0.0 && F.y() == 0.0) continue;  // empty site above a heap
-        sums.weight += w;
-        sums.vertical -= F.z();
-        ++sums.sites;
+        Vec3 F;
+        if (!take_load(k, p, c, cur, sums, F)) continue;
         const std::int32_t t0 = run.sup0 + (c - run.begin), t2 = run.sup2 + (c - run.begin);
-        if constexpr (R == Rule::normal) {
-          const Vec3 a = Ninv * F;
-          // (the round-off allowance of split_normal, computed only when needed)
-          if ((a.x() >= 0.0 && a.y() >= 0.0 && a.z() >= 0.0) || a.minCoeff() >= -1e-13 * F.norm()) {
-            add_to(nxt, t0, a.x() * n[0]);
-            add_to(nxt, t0 - 1, a.y() * n[1]);
-            add_to(nxt, t2, a.z() * n[2]);
-            continue;
-          }
-        }
         const SplitResult s = split(F, contacts);
         add_to(nxt, t0, s.f[0]);
         add_to(nxt, t0 - 1, s.f[1]);
@@ -125,43 +106,110 @@ class Sweep {
     }
   }
 
-  // Interior sites, `random` rule: blocks of sites take their first draw
-  // together (TripodKernel::first_draws); a rejected one is redrawn alone.
-  // The random numbers are drawn in site order, so a run is reproducible.
-  void sweep_runs_random(int k, const Phase& ph, LayerSums& sums) {
-    const int p = k % 3;
-    double* cur = cur_.data();
-    double* nxt = nxt_.data();
+  // Interior sites, `normal` and `random`: a block of sites is gathered
+  // (SoA), split at once by a vectorised kernel (the frictionless shares, or
+  // every site's first random draw), then scattered; a site the kernel
+  // rejects is split alone. Random numbers are drawn in site order, so a run
+  // is reproducible.
+  template <Rule R>
+  void sweep_blocks(int k, const Phase& ph, LayerSums& sums) {
+    static_assert(R == Rule::normal || R == Rule::random);
     TripodKernel::Block& b = *block_;
     for (const Run& run : ph.runs) {
       for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
         const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
-        int n = 0;
-        for (std::int32_t c = first; c < last; ++c) {
-          Vec3 F;
-          if (!take_load(k, p, c, cur, sums, F)) continue;
-          b.cell[n] = c;
-          b.fx[n] = F.x();
-          b.fy[n] = F.y();
-          b.fz[n] = F.z();
-          const std::uint64_t bits = rng_.next();
-          for (int m = 0; m < 3; ++m) b.r[m][n] = unit21(bits, m);
-          ++n;
-        }
-        kernel_.first_draws(b, n);
-        for (int i = 0; i < n; ++i) {
-          Vec3 f[3];
-          if (b.accepted[i] == 0.0)
-            redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), f);
-          else
-            kernel_.forces(b, i, f);
-          const std::int32_t t0 = run.sup0 + (b.cell[i] - run.begin), t2 = run.sup2 + (b.cell[i] - run.begin);
-          add_to(nxt, t0, f[0]);
-          add_to(nxt, t0 - 1, f[1]);
-          add_to(nxt, t2, f[2]);
-        }
+        const int count = gather<R == Rule::random>(k, first, last, b, sums);
+        if constexpr (R == Rule::random)
+          kernel_.first_draws(b, count);
+        else
+          kernel_.frictionless_shares(b, count);
+        for (int i = 0; i < count; ++i)
+          if (b.accepted[i] == 0.0) split_alone<R>(b, i);
+        scatter(run, first, last, b, count);
       }
     }
+  }
+
+  // A block entry the kernel rejected: the remaining random draws, or the
+  // rule's fallbacks, into b.f.
+  template <Rule R>
+  void split_alone(TripodKernel::Block& b, int i) {
+    const Vec3 F(b.fx[i], b.fy[i], b.fz[i]);
+    Vec3 f[3];
+    if constexpr (R == Rule::random) {
+      redraw(F, f);
+    } else {
+      const SplitResult s = split(F, lat_.interior_contacts());
+      for (int m = 0; m < 3; ++m) f[m] = s.f[m];
+    }
+    for (int m = 0; m < 3; ++m)
+      for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
+  }
+
+  // A block's contact forces onto the next layer. Site c of a run loads
+  // cells t0 = c - begin + sup0, t0 - 1 and t2; in a full block, cell t0
+  // takes force 0 of site i and force 1 of site i + 1 in one update.
+  void scatter(const Run& run, std::int32_t first, std::int32_t last, const TripodKernel::Block& b,
+               int count) {
+    double* nxt = nxt_.data();
+    const auto add = [nxt](std::int32_t cell, int x, double v) {
+      nxt[3 * static_cast<std::ptrdiff_t>(cell) + x] += v;
+    };
+    if (count < last - first) {  // sites skipped (above a heap): one by one
+      for (int i = 0; i < count; ++i) {
+        const std::int32_t t0 = run.sup0 + (b.cell[i] - run.begin), t2 = run.sup2 + (b.cell[i] - run.begin);
+        for (int x = 0; x < 3; ++x) {
+          add(t0, x, b.f[0][x][i]);
+          add(t0 - 1, x, b.f[1][x][i]);
+          add(t2, x, b.f[2][x][i]);
+        }
+      }
+      return;
+    }
+    const std::int32_t t0 = run.sup0 + (first - run.begin), t2 = run.sup2 + (first - run.begin);
+    for (int x = 0; x < 3; ++x) add(t0 - 1, x, b.f[1][x][0]);
+    for (int i = 0; i + 1 < count; ++i)
+      for (int x = 0; x < 3; ++x) add(t0 + i, x, b.f[0][x][i] + b.f[1][x][i + 1]);
+    for (int x = 0; x < 3; ++x) add(t0 + count - 1, x, b.f[0][x][count - 1]);
+    for (int i = 0; i < count; ++i)
+      for (int x = 0; x < 3; ++x) add(t2 + i, x, b.f[2][x][i]);
+  }
+
+  // The loads of the sites [first, last) of a run into b (SoA), each with
+  // three uniforms if `draw`; clears the cells, skips the empty sites above
+  // a heap and counts the rest. Locals, not members, in the loop: the stores
+  // into b and cur may not alias them.
+  template <bool draw>
+  int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums) {
+    double* cur = cur_.data();
+    const double w_full = par_.grain_weight_N;
+    const std::int32_t* appear = par_.surface == Surface::heap ? appear_[k % 3].data() : nullptr;
+    Rng rng = rng_;
+    double weight = 0.0, vertical = 0.0;
+    int count = 0;
+    for (std::int32_t c = first; c < last; ++c) {
+      const double w = appear != nullptr && k < appear[c] ? 0.0 : w_full;
+      double* load = cur + 3 * static_cast<std::ptrdiff_t>(c);
+      const double fx = load[0], fy = load[1], fz = load[2] - w;
+      load[0] = load[1] = load[2] = 0.0;
+      if (w == 0.0 && fx == 0.0 && fy == 0.0 && fz == 0.0) continue;
+      weight += w;
+      vertical -= fz;
+      b.cell[count] = c;
+      b.fx[count] = fx;
+      b.fy[count] = fy;
+      b.fz[count] = fz;
+      if constexpr (draw) {
+        const std::uint64_t bits = rng.next();
+        for (int m = 0; m < 3; ++m) b.r[m][count] = unit21(bits, m);
+      }
+      ++count;
+    }
+    rng_ = rng;
+    sums.weight += weight;
+    sums.vertical += vertical;
+    sums.sites += count;
+    return count;
   }
 
   // An interior site whose first draw was rejected: the remaining draws,

@@ -27,7 +27,6 @@ bool solve3(const Vec3& d0, const Vec3& d1, const Vec3& d2, const Vec3& F, doubl
 
 // Round-off allowance for "non-negative": a coefficient of -1e-14 |F| on a
 // load that lies exactly on a cone face is a feasible solution, not tension.
-constexpr double negative_tolerance = 1e-13;
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "silo/ca/tripod_kernel.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace silo::ca {
@@ -36,15 +37,41 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void first_draws_bl
     const bool ok =
         k.draw(pr, b.r[0][i], b.r[1][i], b.r[2][i], TripodKernel::amplification_cap2(fx, fy, fz), a, tau);
     for (int m = 0; m < 3; ++m) {
-      b.a[m][i] = rl.back(m, a);
-      b.tau[m][i] = rl.back(m, tau);
+      const double am = rl.back(m, a), tm = rl.back(m, tau);
+      b.a[m][i] = am;
+      b.tau[m][i] = tm;
+      for (int x = 0; x < 3; ++x) b.f[m][x][i] = k.force(m, x, am, tm);
     }
     b.accepted[i] = ok ? 1.0 : 0.0;
+  }
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void frictionless_block(
+    const TripodKernel& kernel, TripodKernel::Block& b, int n) {
+  // local copies: no aliasing with the stores into b
+  const Eigen::Matrix3d N = kernel.n_inverse();
+  const Vec3 normal[3] = {kernel.normal(0), kernel.normal(1), kernel.normal(2)};
+  for (int i = 0; i < n; ++i) {
+    const double fx = b.fx[i], fy = b.fy[i], fz = b.fz[i];
+    const double a0 = N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz;
+    const double a1 = N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz;
+    const double a2 = N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz;
+    const double tol = -negative_tolerance * std::sqrt(fx * fx + fy * fy + fz * fz);
+    b.a[0][i] = a0;
+    b.a[1][i] = a1;
+    b.a[2][i] = a2;
+    for (int x = 0; x < 3; ++x) {
+      b.f[0][x][i] = a0 * normal[0][x];
+      b.f[1][x][i] = a1 * normal[1][x];
+      b.f[2][x][i] = a2 * normal[2][x];
+    }
+    b.accepted[i] = (a0 >= tol) & (a1 >= tol) & (a2 >= tol) ? 1.0 : 0.0;
   }
 }
 
 }  // namespace
 
 void TripodKernel::first_draws(Block& b, int n) const { first_draws_block(*this, b, n); }
+void TripodKernel::frictionless_shares(Block& b, int n) const { frictionless_block(*this, b, n); }
 
 }  // namespace silo::ca

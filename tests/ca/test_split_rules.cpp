@@ -188,7 +188,7 @@ TEST(SplitRules, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
         continue;
       }
       ++accepted;
-      kernel.forces(*b, i, fb);
+      for (int m = 0; m < 3; ++m) fb[m] = Vec3(b->f[m][0][i], b->f[m][1][i], b->f[m][2][i]);
       for (int m = 0; m < 3; ++m)
         for (int x = 0; x < 3; ++x) ASSERT_EQ(fs[m][x], fb[m][x]) << "block " << block << " load " << i;
     }

@@ -24,6 +24,10 @@
 
 namespace silo::ca {
 
+// A frictionless share this far below zero (relative to |F|) is round-off,
+// not tension: it is accepted (as zero would be).
+inline constexpr double negative_tolerance = 1e-13;
+
 inline constexpr int max_contacts = 7;  // six lattice supports (ca.supports = 6) + one smooth-wall contact
 
 struct ContactSet {

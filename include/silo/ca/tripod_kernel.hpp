@@ -43,16 +43,22 @@ class TripodKernel {
     alignas(64) double r[3][block_size];
     alignas(64) double a[3][block_size], tau[3][block_size];
     alignas(64) double accepted[block_size];  // 1 or 0
+    alignas(64) double f[3][3][block_size];   // contact force m, component x, of an accepted entry
     std::int32_t cell[block_size];
   };
 
   // One draw for each of the first n loads of b (r: three uniforms in [0, 1)
-  // per load); accepted[i] = 1 with a, tau filled if it is admissible.
+  // per load); accepted[i] = 1 with a, tau and f filled if it is admissible.
   void first_draws(Block& b, int n) const;
 
-  // The contact forces of an accepted block entry.
-  void forces(const Block& b, int i, Vec3* f) const {
-    for (int m = 0; m < 3; ++m) f[m] = b.a[m][i] * (n_[m] + b.tau[m][i] * t_[m]);
+  // The frictionless split c = N^-1 F of each of the first n loads of b into
+  // a and f; accepted[i] = 1 if no share pulls (beyond round-off, as
+  // split_normal).
+  void frictionless_shares(Block& b, int n) const;
+
+  // The contact force of contact m from its magnitude and mobilised friction.
+  [[gnu::always_inline]] double force(int m, int x, double a, double tau) const {
+    return a * (n_[m][x] + tau * t_[m][x]);
   }
 
   // True with f[0..2] filled if a draw was accepted within max_tries.
@@ -67,7 +73,7 @@ class TripodKernel {
       if (!draw(pr, unit21(bits, 0), unit21(bits, 1), unit21(bits, 2), cap2, a, tau)) continue;
       for (int m = 0; m < 3; ++m) {
         const double am = rl.back(m, a), tm = rl.back(m, tau);
-        f[m] = am * (n_[m] + tm * t_[m]);
+        f[m] = Vec3(force(m, 0, am, tm), force(m, 1, am, tm), force(m, 2, am, tm));
       }
       return true;
     }
@@ -171,6 +177,7 @@ class TripodKernel {
   }
 
   const Eigen::Matrix3d& n_inverse() const { return n_inverse_; }
+  const Vec3& normal(int m) const { return n_[m]; }
 
  private:
   Eigen::Matrix3d n_inverse_;
