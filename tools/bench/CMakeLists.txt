@@ -8,3 +8,6 @@ add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE silo::dem benchmark::benchmark silo_warnings)
 add_executable(bench_ca bench_ca.cpp)
 target_link_libraries(bench_ca PRIVATE silo::ca benchmark::benchmark silo_warnings)
+# Phase-resolved profiling under callgrind (see the program's header).
+add_executable(dem_profile dem_profile.cpp)
+target_link_libraries(dem_profile PRIVATE silo::dem silo_warnings)
