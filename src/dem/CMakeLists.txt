@@ -7,6 +7,7 @@ add_library(silo_dem
   particles.cpp
   neighbours.cpp
   engine.cpp
+  forces.cpp
   engine_state.cpp
   params.cpp
   measure.cpp

@@ -7,20 +7,6 @@
 #include <stdexcept>
 
 namespace silo::dem {
-namespace {
-
-void add_moment(std::array<double, 6>& m, const Vec3& f, const Vec3& arm) {
-  // -(f arm^T), symmetrised: compressive contacts give positive diagonals.
-  m[0] -= f.x() * arm.x();
-  m[1] -= f.y() * arm.y();
-  m[2] -= f.z() * arm.z();
-  m[3] -= 0.5 * (f.x() * arm.y() + f.y() * arm.x());
-  m[4] -= 0.5 * (f.x() * arm.z() + f.z() * arm.x());
-  m[5] -= 0.5 * (f.y() * arm.z() + f.z() * arm.y());
-}
-
-}  // namespace
-
 Engine::Engine(EngineSetup setup, Particles grains) : s_(std::move(setup)), p_(std::move(grains)) {
   double r_max = s_.max_radius_m;
   for (double r : p_.radius) r_max = std::max(r_max, r);
@@ -83,27 +69,34 @@ void Engine::step(bool record) {
   ++steps_;
 }
 
+// Both half kicks and the drift on raw arrays (the vectors' data pointers
+// would be reloaded after every store), the largest displacement since the
+// last build tracked in the same pass (a max: exact in any order).
 void Engine::kick_drift() {
   const double h = 0.5 * s_.dt_s;
   const double dt = s_.dt_s;
-  for_each_grain(
-      p_.size(),
-      [&](std::size_t i) {
-        p_.vel[i] += h * p_.inv_mass[i] * p_.force[i];
-        p_.omega[i] += h * p_.inv_inertia[i] * p_.torque[i];
-        p_.pos[i] += dt * p_.vel[i];
-      },
-      s_.parallel_min);
-  // Largest displacement since the last build (a max: exact in any order).
-  const std::size_t n = lists_.pos_at_build.size() == p_.size() ? p_.size() : 0;
-  const auto sn = static_cast<std::ptrdiff_t>(n);
+  const auto sn = static_cast<std::ptrdiff_t>(p_.size());
+  const bool track = lists_.pos_at_build.size() == p_.size();
+  Vec3* __restrict pos = p_.pos.data();
+  Vec3* __restrict vel = p_.vel.data();
+  Vec3* __restrict omega = p_.omega.data();
+  const Vec3* __restrict force = p_.force.data();
+  const Vec3* __restrict torque = p_.torque.data();
+  const double* __restrict inv_mass = p_.inv_mass.data();
+  const double* __restrict inv_inertia = p_.inv_inertia.data();
+  const Vec3* __restrict built = lists_.pos_at_build.data();
   double m2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : m2) if (sn >= s_.parallel_min)
   for (std::ptrdiff_t si = 0; si < sn; ++si) {
     const auto i = static_cast<std::size_t>(si);
-    m2 = std::max(m2, (p_.pos[i] - lists_.pos_at_build[i]).squaredNorm());
+    const V3 v = v3(vel[i]) + h * inv_mass[i] * v3(force[i]);
+    store(vel[i], v);
+    store(omega[i], v3(omega[i]) + h * inv_inertia[i] * v3(torque[i]));
+    const V3 x = v3(pos[i]) + dt * v;
+    store(pos[i], x);
+    if (track) m2 = std::max(m2, squared_norm(x - v3(built[i])));
   }
-  max_disp2_ = n == p_.size() ? m2 : 0.0;
+  max_disp2_ = track ? m2 : 0.0;
 }
 
 void Engine::update_neighbours() {
@@ -113,169 +106,19 @@ void Engine::update_neighbours() {
   max_disp2_ = 0.0;
 }
 
-void Engine::compute_forces(bool record) {
-  if (record) {
-    const std::size_t n = p_.size();
-    rec_.moment.assign(n, {0, 0, 0, 0, 0, 0});
-    rec_.elastic_J.assign(n, 0.0);
-    rec_.contact_force_N.assign(n, 0.0);
-    rec_.contacts.assign(n, 0);
-  }
-  std::visit(
-      [&](const auto& law) {
-        if (record)
-          forces<std::decay_t<decltype(law)>, true>(law);
-        else
-          forces<std::decay_t<decltype(law)>, false>(law);
-      },
-      s_.law);
-}
-
-template <class Law, bool Record>
-void Engine::forces(const Law& law) {
-  pair_pass<Law, Record>(law);
-  gather<Law, Record>(law);
-}
-
-// Pass 1, per row grain i (parallel over rows; only i's own accumulators are
-// written): gravity and global damping, then every pair of i's row once
-// (partner j, n from j to i), the force on i summed in row order and stored in
-// the entry for the partner's gather.
-template <class Law, bool Record>
-void Engine::pair_pass(const Law& law) {
-  const double dt = s_.dt_s;
-  const double c = s_.damping_1_s;
-  for_each_grain(
-      p_.size(),
-      [&](std::size_t i) {
-        const double inertia = 1.0 / p_.inv_inertia[i];
-        // Gravity and global viscous damping (dissipates c m v^2 + c I w^2 per second).
-        Vec3 f = p_.mass[i] * s_.gravity - c * p_.mass[i] * p_.vel[i];
-        Vec3 t = -c * inertia * p_.omega[i];
-        p_.diss_damping[i] +=
-            c * (p_.mass[i] * p_.vel[i].squaredNorm() + inertia * p_.omega[i].squaredNorm()) * dt;
-        // Local sums (the compiler cannot keep the arrays in registers across the
-        // entry stores), written once after the row.
-        double d_n = 0.0, d_t = 0.0;
-        for (std::uint32_t e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
-          const std::size_t j = lists_.partner[e];
-          const Vec3 d = p_.pos[i] - p_.pos[j];
-          const double rs = p_.radius[i] + p_.radius[j];
-          const double r2 = d.squaredNorm();
-          if (r2 >= rs * rs) {
-            lists_.xi[e].setZero();  // the contact opened (or never closed)
-            lists_.half_overlap[e] = -1.0;
-            continue;
-          }
-          const double dist = std::sqrt(r2);
-          const Vec3 nrm = d / dist;
-          const double delta = rs - dist;
-          const double arm_i = p_.radius[i] - 0.5 * delta;  // LIGGGHTS torque arm r - delta/2
-          const double arm_j = p_.radius[j] - 0.5 * delta;
-          const Vec3 v_rel = p_.vel[i] - p_.vel[j] - (arm_i * p_.omega[i] + arm_j * p_.omega[j]).cross(nrm);
-          const ContactForce cf = contact_force<Law>(law.grain, delta, nrm, v_rel, dt, lists_.xi[e]);
-          const Vec3 nxt = nrm.cross(cf.f_tangential);
-          lists_.force[e] = cf.force;
-          lists_.partner_torque[e] = -(arm_j * nxt);
-          lists_.half_overlap[e] = 0.5 * delta;
-          f += cf.force;
-          t -= arm_i * nxt;
-          d_n += cf.d_normal;
-          d_t += cf.d_tangential;
-          if (law.grain.mu_roll > 0.0) {
-            const Vec3 w = p_.omega[i] - p_.omega[j];
-            const Vec3 t_r = rolling_torque(law.grain.mu_roll, cf.f_normal, law.grain.r_eff_m, w, nrm, dt,
-                                            p_.inv_inertia[i] + p_.inv_inertia[j]);
-            t += t_r;
-            lists_.partner_torque[e] -= t_r;
-            d_t -= t_r.dot(w) * dt;
-          }
-          if constexpr (Record) {
-            add_moment(rec_.moment[i], cf.force, -arm_i * nrm);
-            rec_.elastic_J[i] += cf.e_elastic;
-            rec_.contact_force_N[i] += cf.force.norm();
-            ++rec_.contacts[i];
-          }
-        }
-        p_.diss_normal[i] += d_n;
-        p_.diss_tangential[i] += d_t;
-        p_.force[i] = f;
-        p_.torque[i] = t;
-      },
-      s_.parallel_min);
-}
-
-// Pass 2, per grain in a fixed order (parallel over grains): the pairs that
-// name it as partner (-force and the torque the pair pass left for it), then
-// its wall contacts.
-template <class Law, bool Record>
-void Engine::gather(const Law& law) {
-  const double dt = s_.dt_s;
-  for_each_grain(
-      p_.size(),
-      [&](std::size_t i) {
-        Vec3 f = p_.force[i];
-        Vec3 t = p_.torque[i];
-        for (std::uint32_t r = lists_.rev_offset[i]; r < lists_.rev_offset[i + 1]; ++r) {
-          const std::uint32_t e = lists_.rev_entry[r];
-          const double h = lists_.half_overlap[e];
-          if (h < 0.0) continue;
-          const double arm = p_.radius[i] - h;
-          f -= lists_.force[e];
-          t += lists_.partner_torque[e];
-          if constexpr (Record) {
-            // The row grain of e; the contact point lies at distance arm towards it.
-            const auto a = static_cast<std::size_t>(
-                std::upper_bound(lists_.offset.begin(), lists_.offset.end(), e) - lists_.offset.begin() - 1);
-            add_moment(rec_.moment[i], -lists_.force[e], arm * (p_.pos[a] - p_.pos[i]).normalized());
-            rec_.contact_force_N[i] += lists_.force[e].norm();
-            ++rec_.contacts[i];
-          }
-        }
-        for (std::uint32_t e = lists_.wall_offset[i]; e < lists_.wall_offset[i + 1]; ++e) {
-          const WallPoint3 w = s_.walls.nearest(lists_.wall_facet[e], p_.pos[i]);
-          if (!w.counted || w.distance_m >= p_.radius[i]) {
-            lists_.wall_xi[e].setZero();
-            lists_.wall_force[e].setZero();
-            continue;
-          }
-          const Vec3 nrm = (p_.pos[i] - w.point) / w.distance_m;  // from the wall to the grain
-          const double delta = p_.radius[i] - w.distance_m;
-          const double arm = p_.radius[i] - 0.5 * delta;
-          const Vec3 v_rel = p_.vel[i] - arm * p_.omega[i].cross(nrm);
-          const ContactForce cf = contact_force<Law>(law.wall, delta, nrm, v_rel, dt, lists_.wall_xi[e]);
-          f += cf.force;
-          t -= arm * nrm.cross(cf.f_tangential);
-          p_.diss_normal[i] += cf.d_normal;
-          p_.diss_tangential[i] += cf.d_tangential;
-          if (law.wall.mu_roll > 0.0) {
-            const Vec3 t_r = rolling_torque(law.wall.mu_roll, cf.f_normal, law.wall.r_eff_m, p_.omega[i], nrm,
-                                            dt, p_.inv_inertia[i]);
-            t += t_r;
-            p_.diss_tangential[i] -= t_r.dot(p_.omega[i]) * dt;
-          }
-          lists_.wall_force[e] = cf.force;
-          lists_.wall_point[e] = w.point;
-          if constexpr (Record) {
-            add_moment(rec_.moment[i], cf.force, w.point - p_.pos[i]);
-            rec_.elastic_J[i] += cf.e_elastic;
-            rec_.contact_force_N[i] += cf.force.norm();
-            ++rec_.contacts[i];
-          }
-        }
-        p_.force[i] = f;
-        p_.torque[i] = t;
-      },
-      s_.parallel_min);
-}
-
 void Engine::kick() {
   const double h = 0.5 * s_.dt_s;
+  Vec3* __restrict vel = p_.vel.data();
+  Vec3* __restrict omega = p_.omega.data();
+  const Vec3* __restrict force = p_.force.data();
+  const Vec3* __restrict torque = p_.torque.data();
+  const double* __restrict inv_mass = p_.inv_mass.data();
+  const double* __restrict inv_inertia = p_.inv_inertia.data();
   for_each_grain(
       p_.size(),
       [&](std::size_t i) {
-        p_.vel[i] += h * p_.inv_mass[i] * p_.force[i];
-        p_.omega[i] += h * p_.inv_inertia[i] * p_.torque[i];
+        store(vel[i], v3(vel[i]) + h * inv_mass[i] * v3(force[i]));
+        store(omega[i], v3(omega[i]) + h * inv_inertia[i] * v3(torque[i]));
       },
       s_.parallel_min);
 }

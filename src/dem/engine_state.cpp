@@ -17,7 +17,7 @@
 namespace silo::dem {
 namespace {
 
-constexpr std::uint32_t kStateTag = 0x454e4732;  // "ENG2"
+constexpr std::uint32_t kStateTag = 0x454e4733;  // "ENG3": per-entry touching flags
 
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {
@@ -64,9 +64,13 @@ void Engine::load_state(ByteReader& in) {
   in.get(g.cell_m);
   for (int* c : {&g.nx, &g.ny, &g.nz}) in.get(*c);
   // The lists index the grains: a mismatch would read out of bounds.
-  const bool lists_ok = l.offset.size() == n + 1 && l.rev_offset.size() == n + 1 &&
-                        l.wall_offset.size() == n + 1 && l.partner.size() == l.offset.back() &&
-                        l.wall_facet.size() == l.wall_offset.back() && l.pos_at_build.size() == n;
+  const bool lists_ok =
+      l.offset.size() == n + 1 && l.rev_offset.size() == n + 1 && l.wall_offset.size() == n + 1 &&
+      l.partner.size() == l.offset.back() && l.wall_facet.size() == l.wall_offset.back() &&
+      l.pos_at_build.size() == n && l.xi.size() == l.partner.size() && l.force.size() == l.partner.size() &&
+      l.partner_torque.size() == l.partner.size() && l.touching.size() == l.partner.size() &&
+      l.rev_entry.size() == l.partner.size() && l.wall_xi.size() == l.wall_facet.size() &&
+      l.wall_force.size() == l.wall_facet.size() && l.wall_point.size() == l.wall_facet.size();
   if (!lists_ok) throw InputError("neighbour lists do not match the grains");
   if (g.nx != grid_.nx || g.ny != grid_.ny || g.nz != grid_.nz || g.cell_m != grid_.cell_m)
     throw InputError("cell grid differs from this set-up's");

@@ -205,8 +205,12 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
       },
       parallel_min);
   l.force.assign(l.offset[n], Vec3::Zero());
-  l.partner_torque.assign(l.offset[n], Vec3::Zero());
-  l.half_overlap.assign(l.offset[n], -1.0);
+  l.partner_torque.assign(l.offset[n], Vec3(-0.0, -0.0, -0.0));
+  // An entry with history touched at the last force stage: if it does not
+  // touch at the next, its spring must be reset.
+  l.touching.resize(l.offset[n]);
+  for (std::uint32_t e = 0; e < l.offset[n]; ++e)
+    l.touching[e] = l.xi[e] != Vec3::Zero() ? Touch::yes : Touch::no;
 
   // Reverse index: for each grain, the entries of other rows that name it,
   // in row order (a serial pass: a fixed order for the gather).

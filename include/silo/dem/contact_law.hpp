@@ -26,6 +26,7 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "silo/common/vec.hpp"
+#include "silo/dem/v3.hpp"
 
 namespace silo::dem {
 
@@ -104,24 +105,40 @@ struct ContactForce {
   double d_tangential = 0.0;   // by tangential damping and Coulomb sliding this step, J
 };
 
+// The same on scalar 3-vectors (v3.hpp), what the force loop uses.
+struct ContactForceV3 {
+  V3 force, f_tangential;
+  double f_normal = 0.0, e_elastic = 0.0, d_normal = 0.0, d_tangential = 0.0;
+};
+
+// The laws below are written on V3 (the force loop's type; see v3.hpp for
+// why) with thin Vec3 wrappers for callers outside the loop (tests).
+
 // Cundall-Strack tangential spring with history, as LIGGGHTS 3.8 codes it:
 //   xi += v_t dt, then xi is projected onto the tangent plane of n;
 //   F_t = -k_t xi - gamma_t v_t;
 //   if |k_t xi| > mu |F_n|:  F_t = -mu |F_n| xi/|xi| (no damping), xi = -F_t / k_t.
 // `xi` is the contact's history (m), updated in place. Returns F_t (N).
-[[gnu::always_inline]] inline Vec3 cundall_strack(double k_t, double gamma_t, double mu, double f_normal,
-                                                  const Vec3& v_t, const Vec3& n, double dt, Vec3& xi) {
-  xi += v_t * dt;
-  xi -= xi.dot(n) * n;
+[[gnu::always_inline]] inline V3 cundall_strack(double k_t, double gamma_t, double mu, double f_normal,
+                                                const V3& v_t, const V3& n, double dt, V3& xi) {
+  xi += dt * v_t;
+  xi -= dot(xi, n) * n;
   const double f_cap = mu * std::abs(f_normal);
-  const double spring2 = k_t * k_t * xi.squaredNorm();
+  const double spring2 = k_t * k_t * squared_norm(xi);
   if (spring2 > f_cap * f_cap) {
     // Sliding: Coulomb cap; the spring is reset to carry exactly the cap.
-    const Vec3 f_t = -(f_cap / std::sqrt(spring2)) * k_t * xi;
-    xi = -f_t / k_t;
+    const V3 f_t = (-(f_cap / std::sqrt(spring2)) * k_t) * xi;
+    xi = (-f_t) / k_t;
     return f_t;
   }
-  return -k_t * xi - gamma_t * v_t;
+  return (-k_t) * xi - gamma_t * v_t;
+}
+inline Vec3 cundall_strack(double k_t, double gamma_t, double mu, double f_normal, const Vec3& v_t,
+                           const Vec3& n, double dt, Vec3& xi) {
+  V3 h = v3(xi);
+  const V3 f = cundall_strack(k_t, gamma_t, mu, f_normal, v3(v_t), v3(n), dt, h);
+  store(xi, h);
+  return to_vec3(f);
 }
 
 // One contact: overlap delta > 0 (m), unit normal n from the partner to the
@@ -130,23 +147,32 @@ struct ContactForce {
 //   F_n = F_el(delta) - gamma_n v_n - k_coh delta   (not clipped: LIGGGHTS)
 // Cohesion (optional, SJKR-like): attraction k_c A with the contact area
 // A = 2 pi r* delta (small-overlap lens), so k_coh = 2 pi r* k_c.
+// (With k_coh = 0 its terms subtract +0: the same bits as without them.)
 template <class Law>
-[[gnu::always_inline]] inline ContactForce contact_force(const PairConstants& p, double delta, const Vec3& n,
-                                                         const Vec3& v_rel, double dt, Vec3& xi) {
+[[gnu::always_inline]] inline ContactForceV3 contact_force(const PairConstants& p, double delta, const V3& n,
+                                                           const V3& v_rel, double dt, V3& xi) {
   const ContactCoefficients c = Law::at(p, delta);
-  const double v_n = v_rel.dot(n);
-  const Vec3 v_t = v_rel - v_n * n;
-  const double e_t_before = 0.5 * c.k_t * xi.squaredNorm();
-  ContactForce out;
+  const double v_n = dot(v_rel, n);
+  const V3 v_t = v_rel - v_n * n;
+  const double e_t_before = 0.5 * c.k_t * squared_norm(xi);
+  ContactForceV3 out;
   out.f_normal = c.f_elastic - c.gamma_n * v_n - p.k_cohesion * delta;
   out.f_tangential = cundall_strack(c.k_t, c.gamma_t, p.mu, out.f_normal, v_t, n, dt, xi);
   out.force = out.f_normal * n + out.f_tangential;
-  const double e_t_after = 0.5 * c.k_t * xi.squaredNorm();
+  const double e_t_after = 0.5 * c.k_t * squared_norm(xi);
   out.e_elastic = c.e_elastic - 0.5 * p.k_cohesion * delta * delta + e_t_after;
   out.d_normal = c.gamma_n * v_n * v_n * dt;
   // Work absorbed by the tangential force minus the change of spring energy.
-  out.d_tangential = -out.f_tangential.dot(v_t) * dt - (e_t_after - e_t_before);
+  out.d_tangential = -dot(out.f_tangential, v_t) * dt - (e_t_after - e_t_before);
   return out;
+}
+template <class Law>
+ContactForce contact_force(const PairConstants& p, double delta, const Vec3& n, const Vec3& v_rel, double dt,
+                           Vec3& xi) {
+  V3 h = v3(xi);
+  const ContactForceV3 c = contact_force<Law>(p, delta, v3(n), v3(v_rel), dt, h);
+  store(xi, h);
+  return {to_vec3(c.force), to_vec3(c.f_tangential), c.f_normal, c.e_elastic, c.d_normal, c.d_tangential};
 }
 
 // Rolling resistance, constant directional torque (Zhou et al., Physica A
@@ -159,13 +185,13 @@ template <class Law>
 // flat floor roll away and form no heap (issue 5's angle of repose).
 // `inv_inertia_sum` = 1/I_i + 1/I_j (1/I_i for a wall). Dissipates
 // -T_r . w_r dt >= 0 per step.
-[[gnu::always_inline]] inline Vec3 rolling_torque(double mu_r, double f_normal, double r_eff, const Vec3& w,
-                                                  const Vec3& n, double dt, double inv_inertia_sum) {
-  const Vec3 w_r = w - w.dot(n) * n;
-  const double speed = w_r.norm();
-  if (speed == 0.0) return Vec3::Zero();
+[[gnu::always_inline]] inline V3 rolling_torque(double mu_r, double f_normal, double r_eff, const V3& w,
+                                                const V3& n, double dt, double inv_inertia_sum) {
+  const V3 w_r = w - dot(w, n) * n;
+  const double speed = std::sqrt(squared_norm(w_r));
+  if (speed == 0.0) return {};
   const double cap = speed / (dt * inv_inertia_sum);
-  return -(std::min(mu_r * std::abs(f_normal) * r_eff, cap) / speed) * w_r;
+  return (-(std::min(mu_r * std::abs(f_normal) * r_eff, cap) / speed)) * w_r;
 }
 
 // One row per contact keyword (STYLE §5): `dem.contact = hooke|hertz`.

@@ -126,11 +126,12 @@ class Engine {
   void kick_drift();
   void update_neighbours();
   void compute_forces(bool record);
-  template <class Law, bool Record>
+  // The force stage (forces.cpp); Rolling: rolling resistance on (either class).
+  template <class Law, bool Record, bool Rolling>
   void forces(const Law& law);
-  template <class Law, bool Record>
+  template <class Law, bool Record, bool Rolling>
   void pair_pass(const Law& law);
-  template <class Law, bool Record>
+  template <class Law, bool Record, bool Rolling>
   void gather(const Law& law);
   void kick();
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J

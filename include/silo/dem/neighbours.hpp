@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "silo/common/bytes.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/dem/particles.hpp"
 #include "silo/dem/walls.hpp"
@@ -41,15 +42,25 @@ struct CellGrid {
 // A grid over [lo, hi] with cells of at least `min_cell_m`.
 CellGrid make_grid(const Vec3& lo, const Vec3& hi, double min_cell_m);
 
+// Not a character type: a store through uint8_t may alias any object, and
+// the force loop would reload every array pointer after each flag store.
+enum class Touch : std::uint8_t { no = 0, yes = 1 };
+}  // namespace silo::dem
+template <>
+struct silo::is_raw<silo::dem::Touch> : std::true_type {};  // checkpoints store the flags as bytes
+namespace silo::dem {
+
 struct NeighbourLists {
   // Grain-grain, CSR by grain slot: row i is entries offset[i] .. offset[i+1].
   std::vector<std::uint32_t> offset;
   std::vector<std::uint32_t> partner;  // slot j
   std::vector<Vec3> xi;                // tangential history, m, from the row grain to the partner
   // Per-entry result of the last force stage (pair pass -> gather pass).
+  // An entry that does not touch holds force +0 and partner torque -0 (the
+  // gather adds them without a test: no change to any double).
   std::vector<Vec3> force;                // force on the row grain, N (the partner gets -force)
   std::vector<Vec3> partner_torque;       // torque on the partner, N m: -(r_j - delta/2) n x F_t - T_roll
-  std::vector<double> half_overlap;       // delta/2, m; negative = not touching
+  std::vector<Touch> touching;            // the pair touched at the last force stage
   std::vector<std::uint32_t> rev_offset;  // CSR by grain slot: entries naming the grain as partner
   std::vector<std::uint32_t> rev_entry;
   // Grain-wall, CSR by grain slot.
@@ -66,7 +77,7 @@ struct NeighbourLists {
 template <class L, class F>
 requires std::same_as<std::remove_const_t<L>, NeighbourLists>
 void for_each_array(L& l, F&& f) {
-  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.partner_torque), f(l.half_overlap), f(l.rev_offset);
+  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.partner_torque), f(l.touching), f(l.rev_offset);
   f(l.rev_entry), f(l.wall_offset), f(l.wall_facet), f(l.wall_xi), f(l.wall_force), f(l.wall_point);
   f(l.pos_at_build);
 }
