@@ -83,16 +83,19 @@ SavedHistory save_pair_history(const Particles& p, const NeighbourLists& l) {
 }
 
 // Stable counting sort of the grains by cell; returns the cell start table.
-std::vector<std::uint32_t> sort_by_cell(Particles& p, const CellGrid& grid) {
+std::vector<std::uint32_t> sort_by_cell(Particles& p, const CellGrid& grid, std::ptrdiff_t parallel_min) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> cell_of(n);
+  for_each_grain(
+      n,
+      [&](std::size_t s) {
+        int ix = 0, iy = 0, iz = 0;
+        grid.coords(p.pos[s], ix, iy, iz);
+        cell_of[s] = static_cast<std::uint32_t>(grid.index(ix, iy, iz));
+      },
+      parallel_min);
   std::vector<std::uint32_t> start(grid.cells() + 1, 0);
-  for (std::size_t s = 0; s < n; ++s) {
-    int ix = 0, iy = 0, iz = 0;
-    grid.coords(p.pos[s], ix, iy, iz);
-    cell_of[s] = static_cast<std::uint32_t>(grid.index(ix, iy, iz));
-    ++start[cell_of[s] + 1];
-  }
+  for (std::size_t s = 0; s < n; ++s) ++start[cell_of[s] + 1];
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   std::vector<std::uint32_t> new_to_old(n);
@@ -142,6 +145,20 @@ std::vector<std::uint32_t> remove_grains(Particles& p, const std::vector<std::ui
   return old_of_new;
 }
 
+// Sets v to n copies of `value` with at most 1/8 spare capacity. resize()
+// and assign() keep a capacity once grown, and resize() doubles it when it
+// grows: as a bed compacts, the lists grow a little at many rebuilds, and
+// that slack was about a fifth of the memory per grain (docs/dem.md).
+template <class T>
+void fill_tight(std::vector<T>& v, std::size_t n, const T& value) {
+  if (n > v.capacity() || v.capacity() > n + n / 4) {
+    std::vector<T> fresh;
+    fresh.reserve(n + n / 8);
+    v.swap(fresh);
+  }
+  v.assign(n, value);
+}
+
 void prefix(std::vector<std::uint32_t>& offset) {
   for (std::size_t i = 0; i + 1 < offset.size(); ++i) offset[i + 1] += offset[i];
 }
@@ -177,7 +194,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
   const auto was = [&](std::uint32_t id) { return old_id.empty() ? id : old_id[id]; };
   const std::size_t n = p.size();
 
-  const std::vector<std::uint32_t> cell_start = sort_by_cell(p, grid);
+  const std::vector<std::uint32_t> cell_start = sort_by_cell(p, grid, parallel_min);
 
   // Grain-grain rows: count, prefix, fill (each row in a fixed order).
   l.offset.assign(n + 1, 0);
@@ -190,8 +207,11 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
       },
       parallel_min);
   prefix(l.offset);
-  l.partner.resize(l.offset[n]);
-  l.xi.resize(l.offset[n]);
+  fill_tight(l.partner, l.offset[n], 0u);
+  fill_tight(l.xi, l.offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.force, l.offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.partner_torque, l.offset[n], Vec3(-0.0, -0.0, -0.0));
+  fill_tight(l.touching, l.offset[n], Touch::no);
   for_each_grain(
       n,
       [&](std::size_t i) {
@@ -200,49 +220,56 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
           const std::uint32_t a = p.id[i], b = p.id[j];
           l.partner[e] = j;
           l.xi[e] = a < b ? pair_h.find(was(a), was(b)) : Vec3(-pair_h.find(was(b), was(a)));
+          // An entry with history touched at the last force stage: if it
+          // does not touch at the next, its spring must be reset.
+          l.touching[e] = l.xi[e] != Vec3::Zero() ? Touch::yes : Touch::no;
           ++e;
         });
       },
       parallel_min);
-  l.force.assign(l.offset[n], Vec3::Zero());
-  l.partner_torque.assign(l.offset[n], Vec3(-0.0, -0.0, -0.0));
-  // An entry with history touched at the last force stage: if it does not
-  // touch at the next, its spring must be reset.
-  l.touching.resize(l.offset[n]);
-  for (std::uint32_t e = 0; e < l.offset[n]; ++e)
-    l.touching[e] = l.xi[e] != Vec3::Zero() ? Touch::yes : Touch::no;
 
   // Reverse index: for each grain, the entries of other rows that name it,
   // in row order (a serial pass: a fixed order for the gather).
   l.rev_offset.assign(n + 1, 0);
   for (std::uint32_t e = 0; e < l.offset[n]; ++e) ++l.rev_offset[l.partner[e] + 1];
   prefix(l.rev_offset);
-  l.rev_entry.resize(l.offset[n]);
+  fill_tight(l.rev_entry, l.offset[n], 0u);
   {
     std::vector<std::uint32_t> fill(l.rev_offset.begin(), l.rev_offset.end() - 1);
     for (std::uint32_t e = 0; e < l.offset[n]; ++e) l.rev_entry[fill[l.partner[e]]++] = e;
   }
 
-  // Grain-wall rows.
+  // Grain-wall rows (count, prefix, fill; per grain, so in parallel).
   const std::size_t nf = walls.facet_count();
+  const auto near_wall = [&](std::size_t i, std::size_t f) {
+    return walls.distance(f, p.pos[i]) < p.radius[i] + skin_m;
+  };
   l.wall_offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t f = 0; f < nf; ++f)
-      if (walls.distance(f, p.pos[i]) < p.radius[i] + skin_m) ++l.wall_offset[i + 1];
+  for_each_grain(
+      n,
+      [&](std::size_t i) {
+        std::uint32_t c = 0;
+        for (std::size_t f = 0; f < nf; ++f) c += near_wall(i, f) ? 1u : 0u;
+        l.wall_offset[i + 1] = c;
+      },
+      parallel_min);
   prefix(l.wall_offset);
-  l.wall_facet.resize(l.wall_offset[n]);
-  l.wall_xi.resize(l.wall_offset[n]);
-  l.wall_force.assign(l.wall_offset[n], Vec3::Zero());
-  l.wall_point.assign(l.wall_offset[n], Vec3::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t e = l.wall_offset[i];
-    for (std::size_t f = 0; f < nf; ++f)
-      if (walls.distance(f, p.pos[i]) < p.radius[i] + skin_m) {
-        l.wall_facet[e] = static_cast<std::uint32_t>(f);
-        l.wall_xi[e] = wall_h.find(was(p.id[i]), static_cast<std::uint32_t>(f));
-        ++e;
-      }
-  }
+  fill_tight(l.wall_facet, l.wall_offset[n], 0u);
+  fill_tight(l.wall_xi, l.wall_offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.wall_force, l.wall_offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.wall_point, l.wall_offset[n], Vec3(Vec3::Zero()));
+  for_each_grain(
+      n,
+      [&](std::size_t i) {
+        std::uint32_t e = l.wall_offset[i];
+        for (std::size_t f = 0; f < nf; ++f)
+          if (near_wall(i, f)) {
+            l.wall_facet[e] = static_cast<std::uint32_t>(f);
+            l.wall_xi[e] = wall_h.find(was(p.id[i]), static_cast<std::uint32_t>(f));
+            ++e;
+          }
+      },
+      parallel_min);
   l.pos_at_build = p.pos;
   ++l.builds;
 }

@@ -6,7 +6,7 @@ namespace {
 template <class T>
 void permute_one(std::vector<T>& v, const std::vector<std::uint32_t>& new_to_old) {
   std::vector<T> out(new_to_old.size());
-  for (std::size_t s = 0; s < new_to_old.size(); ++s) out[s] = v[new_to_old[s]];
+  for_each_grain(new_to_old.size(), [&](std::size_t s) { out[s] = v[new_to_old[s]]; });
   v.swap(out);
 }
 

@@ -31,6 +31,22 @@ void for_each_grain(std::size_t n, Body&& body, std::ptrdiff_t parallel_min = kP
   for (std::ptrdiff_t i = 0; i < sn; ++i) body(static_cast<std::size_t>(i));
 }
 
+// The same for loops whose iterations differ in work (the force passes):
+// the grains are sorted by cell with z slowest, so a static split gives one
+// thread the packed bottom of a bed and the other its falling top. Chunks of
+// 64 grains go to whichever thread is free; each iteration writes only its
+// own grain's results, so the result does not depend on the schedule.
+template <class Body>
+void for_each_grain_balanced(std::size_t n, Body&& body, std::ptrdiff_t parallel_min = kParallelMin) {
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+  if (sn < parallel_min) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) body(static_cast<std::size_t>(i));
+}
+
 struct Particles {
   std::vector<Vec3> pos;            // centre, m
   std::vector<Vec3> vel;            // m/s
