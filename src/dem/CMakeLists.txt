@@ -8,6 +8,7 @@ add_library(silo_dem
   neighbours.cpp
   engine.cpp
   forces.cpp
+  hooke_pairs.cpp
   engine_state.cpp
   params.cpp
   measure.cpp

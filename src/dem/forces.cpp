@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pair_arrays.hpp"
 #include "silo/dem/engine.hpp"
 
 namespace silo::dem {
@@ -36,20 +37,6 @@ void add_moment(std::array<double, 6>& m, const Vec3& f, const Vec3& arm) {
 
 constexpr std::uint32_t kChunk = 32;        // entries of a row tested at a time
 constexpr V3 kMinusZero{-0.0, -0.0, -0.0};  // partner torque of an entry that does not touch
-
-// What the pair pass reads and writes, and its constants.
-struct PairArrays {
-  const Vec3 *pos, *vel, *omega;
-  const double *radius, *mass, *inv_inertia;
-  Vec3 *force, *torque;
-  double *diss_n, *diss_t, *diss_c;
-  const std::uint32_t *offset, *partner;
-  Vec3 *xi, *force_e, *ptorque_e;
-  Touch* touching;
-  PairConstants pc;
-  V3 g;
-  double dt, c;
-};
 
 }  // namespace
 
@@ -75,8 +62,33 @@ void Engine::compute_forces(bool record) {
       s_.law);
 }
 
+template <class Law>
+PairArrays Engine::pair_arrays(const Law& law) {
+  return PairArrays{p_.pos.data(),          p_.vel.data(),
+                    p_.omega.data(),        p_.radius.data(),
+                    p_.mass.data(),         p_.inv_inertia.data(),
+                    p_.force.data(),        p_.torque.data(),
+                    p_.diss_normal.data(),  p_.diss_tangential.data(),
+                    p_.diss_damping.data(), lists_.offset.data(),
+                    lists_.partner.data(),  lists_.xi.data(),
+                    lists_.force.data(),    lists_.partner_torque.data(),
+                    lists_.touching.data(), law.grain,
+                    v3(s_.gravity),         s_.dt_s,
+                    s_.damping_1_s};
+}
+
 template <class Law, bool Record, bool Rolling>
 void Engine::forces(const Law& law) {
+  if constexpr (std::is_same_v<Law, HookeLaw> && !Record && !Rolling) {
+    std::uint32_t longest = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      longest = std::max(longest, lists_.offset[i + 1] - lists_.offset[i]);
+    if (longest <= kMaxPairRow && !s_.scalar_pairs) {
+      hooke_pair_pass(pair_arrays(law), p_.size(), s_.parallel_min);
+      gather<Law, Record, Rolling>(law);
+      return;
+    }
+  }
   pair_pass<Law, Record, Rolling>(law);
   gather<Law, Record, Rolling>(law);
 }
@@ -87,18 +99,8 @@ void Engine::forces(const Law& law) {
 // the entry for the partner's gather.
 template <class Law, bool Record, bool Rolling>
 void Engine::pair_pass(const Law& law) {
-  const PairArrays arrays{p_.pos.data(),          p_.vel.data(),
-                          p_.omega.data(),        p_.radius.data(),
-                          p_.mass.data(),         p_.inv_inertia.data(),
-                          p_.force.data(),        p_.torque.data(),
-                          p_.diss_normal.data(),  p_.diss_tangential.data(),
-                          p_.diss_damping.data(), lists_.offset.data(),
-                          lists_.partner.data(),  lists_.xi.data(),
-                          lists_.force.data(),    lists_.partner_torque.data(),
-                          lists_.touching.data(), law.grain,
-                          v3(s_.gravity),         s_.dt_s,
-                          s_.damping_1_s};
-  for_each_grain(
+  const PairArrays arrays = pair_arrays(law);
+  for_each_grain_balanced(
       p_.size(),
       [&](std::size_t i) {
         // A local copy: its fields stay in registers (the captured original
@@ -232,7 +234,7 @@ void Engine::gather(const Law& law) {
   Vec3* __restrict wall_xi = lists_.wall_xi.data();
   Vec3* __restrict wall_force = lists_.wall_force.data();
   Vec3* __restrict wall_point = lists_.wall_point.data();
-  for_each_grain(
+  for_each_grain_balanced(
       p_.size(),
       [&](std::size_t i) {
         V3 f = v3(force[i]);

@@ -239,7 +239,7 @@ std::vector<double> state_bytes(const Engine& e) {
   return out;
 }
 
-std::vector<double> run_column(int threads, double mu_roll = 0.0) {
+std::vector<double> run_column(int threads, double mu_roll = 0.0, bool scalar_pairs = false) {
   omp_set_num_threads(threads);
   // 150 grains in 6 layers of 5 x 5 with parallel_min = 1, so every loop runs
   // on the OpenMP team: within 1500 steps the lattice's random velocities
@@ -250,6 +250,7 @@ std::vector<double> run_column(int threads, double mu_roll = 0.0) {
   SiloEngine built = make_silo_engine(g, 2 * kRadius, kDensity, p);
   EngineSetup s = built.engine.setup();
   s.parallel_min = 1;
+  s.scalar_pairs = scalar_pairs;
   SiloEngine se{Engine(s, built.engine.grains()), built.t_contact_s, built.dt_s, std::nullopt};
   for (int k = 0; k < 1500; ++k) se.engine.step(k % 500 == 0);
   se.engine.step(true);
@@ -269,6 +270,10 @@ TEST(Engine, DeterministicRunToRunAndAcrossThreadCounts) {
   ASSERT_EQ(a.size(), c.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+  // The 2-lane Hooke pair pass (steps without recording or rolling) gives
+  // the scalar pass's bits.
+  const auto s1 = run_column(1, 0.0, true);
+  EXPECT_EQ(std::memcmp(a.data(), s1.data(), a.size() * sizeof(double)), 0);
   // Rolling resistance adds a torque per pair, left for the partner in the
   // entry like the tangential one: still bit-identical, and it does act.
   const auto r1 = run_column(1, 0.2);

@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -83,14 +84,18 @@ int main(int argc, char** argv) {
   const std::uint64_t steps = std::stoull(argv[4]);
   const std::uint64_t builds0 = e.lists().builds;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   run_steps(e, steps);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%llu grains, steps %llu..%llu: %.3g grain-steps/s, %llu builds, %.0f bytes/grain\n",
-              static_cast<unsigned long long>(e.grains().size()),
-              static_cast<unsigned long long>(e.steps() - steps), static_cast<unsigned long long>(e.steps()),
-              double(e.grains().size()) * double(steps) / s,
-              static_cast<unsigned long long>(e.lists().builds - builds0),
-              double(e.memory_bytes()) / double(e.grains().size()));
+  // CPU seconds of all threads: on a loaded machine closer to the work done than the wall time.
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf(
+      "%llu grains, steps %llu..%llu: %.3g grain-steps/s, %.3g per CPU s, %llu builds, %.0f bytes/grain\n",
+      static_cast<unsigned long long>(e.grains().size()), static_cast<unsigned long long>(e.steps() - steps),
+      static_cast<unsigned long long>(e.steps()), double(e.grains().size()) * double(steps) / s,
+      double(e.grains().size()) * double(steps) / cpu,
+      static_cast<unsigned long long>(e.lists().builds - builds0),
+      double(e.memory_bytes()) / double(e.grains().size()));
   if (argc > 6) {
     ByteWriter w;
     for_each_array(e.grains(), [&](const auto& v) { w.put(v); });

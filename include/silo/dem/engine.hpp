@@ -27,6 +27,8 @@
 
 namespace silo::dem {
 
+struct PairArrays;  // src/dem/pair_arrays.hpp
+
 struct EngineSetup {
   ContactLaw law = HookeLaw{};
   Walls walls;                            // no sides and floor = false: free space
@@ -42,6 +44,9 @@ struct EngineSetup {
   double max_radius_m = 0.0;
   std::size_t grid_grains = 0;
   std::ptrdiff_t parallel_min = kParallelMin;  // loops over fewer grains run serially (tests lower it)
+  // Tests: the scalar pair pass at every step, to check the 2-lane Hooke
+  // pass (hooke_pairs.cpp) against it bit for bit.
+  bool scalar_pairs = false;
 };
 
 // What a recording step leaves per grain (compressive stress positive):
@@ -129,6 +134,8 @@ class Engine {
   // The force stage (forces.cpp); Rolling: rolling resistance on (either class).
   template <class Law, bool Record, bool Rolling>
   void forces(const Law& law);
+  template <class Law>
+  PairArrays pair_arrays(const Law& law);
   template <class Law, bool Record, bool Rolling>
   void pair_pass(const Law& law);
   template <class Law, bool Record, bool Rolling>

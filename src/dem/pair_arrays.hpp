@@ -1,0 +1,37 @@
+#pragma once
+// Internal to the force stage (forces.cpp, hooke_pairs.cpp): what the pair
+// pass reads and writes, as raw pointers, and its constants.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "silo/dem/contact_law.hpp"
+#include "silo/dem/neighbours.hpp"
+
+namespace silo::dem {
+
+// What the pair pass reads and writes, and its constants.
+struct PairArrays {
+  const Vec3 *pos, *vel, *omega;
+  const double *radius, *mass, *inv_inertia;
+  Vec3 *force, *torque;
+  double *diss_n, *diss_t, *diss_c;
+  const std::uint32_t *offset, *partner;
+  Vec3 *xi, *force_e, *ptorque_e;
+  Touch* touching;
+  PairConstants pc;
+  V3 g;
+  double dt, c;
+};
+
+// The pair pass for the Hooke law without rolling resistance and without
+// recording (the common case, chosen once per step): pairs of contacts are
+// evaluated in the two lanes of SSE2 registers (hooke_pairs.cpp). Every
+// lane performs the scalar pass's operations in its order, so the results
+// are the same bits.
+// Rows of at most kMaxPairRow entries (its buffers' size; a longer row, far
+// beyond what a monodisperse bed has, sends the step to the scalar pass).
+inline constexpr std::uint32_t kMaxPairRow = 256;
+void hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min);
+
+}  // namespace silo::dem
