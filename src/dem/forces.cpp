@@ -84,8 +84,13 @@ void Engine::forces(const Law& law) {
     for (std::size_t i = 0; i < p_.size(); ++i)
       longest = std::max(longest, lists_.offset[i + 1] - lists_.offset[i]);
     if (longest <= kMaxPairRow && !s_.scalar_pairs) {
-      hooke_pair_pass(pair_arrays(law), p_.size(), s_.parallel_min);
-      gather<Law, Record, Rolling>(law);
+      const std::size_t touching = hooke_pair_pass(pair_arrays(law), p_.size(), s_.parallel_min);
+      // Few contacts among the entries (grains falling apart): testing each
+      // entry's flag is cheaper than adding its zeros, and well predicted.
+      if (8 * touching < lists_.partner.size())
+        gather<Law, Record, Rolling, true>(law);
+      else
+        gather<Law, Record, Rolling>(law);
       return;
     }
   }
@@ -212,7 +217,7 @@ void Engine::pair_pass(const Law& law) {
 // Pass 2, per grain in a fixed order (parallel over grains): the pairs that
 // name it as partner (-force and the torque the pair pass left for it), then
 // its wall contacts.
-template <class Law, bool Record, bool Rolling>
+template <class Law, bool Record, bool Rolling, bool Sparse>
 void Engine::gather(const Law& law) {
   const double dt = s_.dt_s;
   const PairConstants pc = law.wall;
@@ -229,6 +234,7 @@ void Engine::gather(const Law& law) {
   const std::uint32_t* __restrict rev_entry = lists_.rev_entry.data();
   const Vec3* __restrict force_e = lists_.force.data();
   const Vec3* __restrict ptorque_e = lists_.partner_torque.data();
+  const Touch* __restrict touching = lists_.touching.data();
   const std::uint32_t* __restrict wall_offset = lists_.wall_offset.data();
   const std::uint32_t* __restrict wall_facet = lists_.wall_facet.data();
   Vec3* __restrict wall_xi = lists_.wall_xi.data();
@@ -241,10 +247,12 @@ void Engine::gather(const Law& law) {
         V3 t = v3(torque[i]);
         for (std::uint32_t r = rev_offset[i]; r < rev_offset[i + 1]; ++r) {
           const std::uint32_t e = rev_entry[r];
-          f -= v3(force_e[e]);  // +0 and -0 when the entry does not touch: no change
+          if constexpr (Sparse)
+            if (touching[e] == Touch::no) continue;  // skipping its zeros changes no bit
+          f -= v3(force_e[e]);                       // +0 and -0 when the entry does not touch: no change
           t += v3(ptorque_e[e]);
           if constexpr (Record) {
-            if (lists_.touching[e] == Touch::no) continue;
+            if (touching[e] == Touch::no) continue;
             // The row grain a of e; the contact point lies at distance arm towards it
             // (delta/2 recomputed exactly as the pair pass did).
             const auto a = static_cast<std::size_t>(

@@ -14,6 +14,7 @@
 // the same bits as the scalar pass — tested against it (test_engine.cpp).
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -146,7 +147,8 @@ struct HitResult {
 // AVX2 and chosen at run time where the CPU has it: the same 2-lane
 // operations (no FMA: -ffp-contract=off, and no wider lanes), so the same
 // bits, but with three-operand instructions (fewer register copies).
-[[gnu::target_clones("avx2", "default")]] void block(const PairArrays& a, std::size_t i0, std::size_t i1) {
+[[gnu::target_clones("avx2", "default")]] std::uint32_t block(const PairArrays& a, std::size_t i0,
+                                                              std::size_t i1) {
   std::uint32_t hit_e[kMaxPairRow], hit_row[kMaxPairRow], row_hits[kBlockRows + 1];
   HitResult res[kMaxPairRow];
   std::uint32_t nh = 0;
@@ -200,12 +202,14 @@ struct HitResult {
     store(a.force[i], f);
     store(a.torque[i], t);
   }
+  return nh;
 }
 
 }  // namespace
 
-void hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min) {
+std::size_t hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min) {
   const std::size_t blocks = (n + kBlockRows - 1) / kBlockRows;
+  std::atomic<std::size_t> touching{0};  // an integer sum: the same in any order
   for_each_grain_balanced(
       blocks,
       [&](std::size_t b) {
@@ -216,11 +220,12 @@ void hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel
         for (std::size_t i0 = b * kBlockRows; i0 < end;) {
           std::size_t i1 = i0 + 1;
           while (i1 < end && local.offset[i1 + 1] - local.offset[i0] <= kMaxPairRow) ++i1;
-          block(local, i0, i1);
+          touching.fetch_add(block(local, i0, i1), std::memory_order_relaxed);
           i0 = i1;
         }
       },
       std::max<std::ptrdiff_t>(1, parallel_min / static_cast<std::ptrdiff_t>(kBlockRows)));
+  return touching.load();
 }
 
 }  // namespace silo::dem

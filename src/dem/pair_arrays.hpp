@@ -32,6 +32,7 @@ struct PairArrays {
 // Rows of at most kMaxPairRow entries (its buffers' size; a longer row, far
 // beyond what a monodisperse bed has, sends the step to the scalar pass).
 inline constexpr std::uint32_t kMaxPairRow = 256;
-void hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min);
+// Returns the number of touching pairs.
+std::size_t hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min);
 
 }  // namespace silo::dem

@@ -138,7 +138,8 @@ class Engine {
   PairArrays pair_arrays(const Law& law);
   template <class Law, bool Record, bool Rolling>
   void pair_pass(const Law& law);
-  template <class Law, bool Record, bool Rolling>
+  // Sparse: skip the entries that do not touch by a test (few contacts).
+  template <class Law, bool Record, bool Rolling, bool Sparse = false>
   void gather(const Law& law);
   void kick();
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
