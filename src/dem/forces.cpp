@@ -105,8 +105,9 @@ void Engine::forces(const Law& law) {
 template <class Law, bool Record, bool Rolling>
 void Engine::pair_pass(const Law& law) {
   const PairArrays arrays = pair_arrays(law);
+  const std::uint32_t* row_offset = lists_.offset.data();
   for_each_grain_balanced(
-      p_.size(),
+      p_.size(), [&](std::size_t i) { return row_offset[i] + 2 * i; },  // a row costs about two entries more
       [&](std::size_t i) {
         // A local copy: its fields stay in registers (the captured original
         // would be reloaded after every store into an array).
@@ -241,7 +242,7 @@ void Engine::gather(const Law& law) {
   Vec3* __restrict wall_force = lists_.wall_force.data();
   Vec3* __restrict wall_point = lists_.wall_point.data();
   for_each_grain_balanced(
-      p_.size(),
+      p_.size(), [&](std::size_t i) { return rev_offset[i] + wall_offset[i] + 2 * i; },
       [&](std::size_t i) {
         V3 f = v3(force[i]);
         V3 t = v3(torque[i]);

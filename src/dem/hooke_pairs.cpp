@@ -210,8 +210,10 @@ struct HitResult {
 std::size_t hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min) {
   const std::size_t blocks = (n + kBlockRows - 1) / kBlockRows;
   std::atomic<std::size_t> touching{0};  // an integer sum: the same in any order
+  const std::uint32_t* offset = a.offset;
   for_each_grain_balanced(
       blocks,
+      [&](std::size_t b) { return offset[std::min(n, b * kBlockRows)] + 2 * std::min(n, b * kBlockRows); },
       [&](std::size_t b) {
         const PairArrays local = a;  // fields in registers, not reloaded after stores
         const std::size_t end = std::min(n, (b + 1) * kBlockRows);

@@ -10,6 +10,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <omp.h>
+
 #include "silo/common/vec.hpp"
 
 namespace silo::dem {
@@ -32,19 +34,43 @@ void for_each_grain(std::size_t n, Body&& body, std::ptrdiff_t parallel_min = kP
 }
 
 // The same for loops whose iterations differ in work (the force passes):
-// the grains are sorted by cell with z slowest, so a static split gives one
-// thread the packed bottom of a bed and the other its falling top. Chunks of
-// 64 grains go to whichever thread is free; each iteration writes only its
-// own grain's results, so the result does not depend on the schedule.
-template <class Body>
-void for_each_grain_balanced(std::size_t n, Body&& body, std::ptrdiff_t parallel_min = kParallelMin) {
+// the grains are sorted by cell with z slowest, so an even split by count
+// gives one thread the packed bottom of a bed and the other its falling top.
+// `work(i)` (non-decreasing, work(0) = 0) is the cost of iterations [0, i);
+// thread t of T takes the iterations whose cost lies in [t/T, (t+1)/T) of
+// the total. A static split, not a dynamic schedule: each thread keeps its
+// rows, and their data stays in its core's cache from step to step (a
+// dynamic schedule made two threads slower than one). Each iteration writes
+// only its own grain's results, so the result does not depend on the split.
+template <class Work, class Body>
+void for_each_grain_balanced(std::size_t n, Work&& work, Body&& body,
+                             std::ptrdiff_t parallel_min = kParallelMin) {
   const auto sn = static_cast<std::ptrdiff_t>(n);
   if (sn < parallel_min) {
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::ptrdiff_t i = 0; i < sn; ++i) body(static_cast<std::size_t>(i));
+  const double total = double(work(n));
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    // First iteration whose preceding cost reaches share k of the total.
+    const auto start = [&](int k) {
+      if (k >= nt) return n;
+      const double goal = total * double(k) / double(nt);
+      std::size_t lo = 0, hi = n;
+      while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (double(work(mid)) < goal)
+          lo = mid + 1;
+        else
+          hi = mid;
+      }
+      return lo;
+    };
+    const std::size_t end = start(t + 1);
+    for (std::size_t i = start(t); i < end; ++i) body(i);
+  }
 }
 
 struct Particles {
