@@ -145,15 +145,16 @@ std::vector<std::uint32_t> remove_grains(Particles& p, const std::vector<std::ui
   return old_of_new;
 }
 
-// Sets v to n copies of `value` with at most 1/8 spare capacity. resize()
-// and assign() keep a capacity once grown, and resize() doubles it when it
-// grows: as a bed compacts, the lists grow a little at many rebuilds, and
-// that slack was about a fifth of the memory per grain (docs/dem.md).
+// Sets v to n copies of `value` with at most 1/8 spare capacity, exact when
+// it grows. resize() and assign() keep a capacity once grown, and resize()
+// doubles it when it grows: as a bed compacts, the lists grow a little at
+// many rebuilds, and that slack was about a fifth of the memory per grain
+// (docs/dem.md). A reallocation at a rebuild costs little next to the fill.
 template <class T>
 void fill_tight(std::vector<T>& v, std::size_t n, const T& value) {
-  if (n > v.capacity() || v.capacity() > n + n / 4) {
+  if (n > v.capacity() || v.capacity() > n + n / 8) {
     std::vector<T> fresh;
-    fresh.reserve(n + n / 8);
+    fresh.reserve(n);
     v.swap(fresh);
   }
   v.assign(n, value);
