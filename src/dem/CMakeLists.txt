@@ -7,6 +7,8 @@ add_library(silo_dem
   particles.cpp
   neighbours.cpp
   engine.cpp
+  forces.cpp
+  hooke_pairs.cpp
   engine_state.cpp
   params.cpp
   measure.cpp

@@ -11,3 +11,6 @@ target_link_libraries(bench_ca PRIVATE silo::ca benchmark::benchmark silo_warnin
 # Not a benchmark: the experiment behind docs/ca.md's smooth-wall note.
 add_executable(ca_wall_restriction ../ca_wall_restriction.cpp)
 target_link_libraries(ca_wall_restriction PRIVATE silo::ca silo_warnings)
+# Phase-resolved profiling under callgrind (see the program's header).
+add_executable(dem_profile dem_profile.cpp)
+target_link_libraries(dem_profile PRIVATE silo::dem silo_warnings)
