@@ -8,7 +8,8 @@ friction limits iff every extreme ray n_m + mu t_m of K lies in the cone of
 its remaining fans and its wall contact (horizontal normal n_w, the grain
 pushing the wall down with friction up to mu_w). Prints, for one and two
 missing supports, the wall orientations (angle between n_w and the missing
-support's horizontal direction) for which that holds. numpy only
+support's horizontal direction) for which that holds, with the wall friction
+in the vertical plane only (the model) and also along the wall. numpy only
 (Debian's python3-numpy comes with python3-matplotlib).
 usage: tools/smooth_wall_cones.py
 """
@@ -37,7 +38,7 @@ def in_cone(x, gens, tol=1e-12):
     return False
 
 
-def safe(missing, theta, mu, mu_w):
+def safe(missing, theta, mu, mu_w, along=False):
     j = missing[0]
     hj = np.array([np.cos(AZ[j]), np.sin(AZ[j])])
     c, s = np.cos(theta), np.sin(theta)
@@ -48,14 +49,18 @@ def safe(missing, theta, mu, mu_w):
             n, t = normal_tangent(AZ[m])
             gens += [n + mu * t, n - mu * t]
     gens += [nw, nw - mu_w * np.array([0, 0, 1.0])]
+    if along:  # wall friction along the wall too (a Coulomb cone, not only the vertical plane)
+        sw = np.cross(np.array([0, 0, 1.0]), nw)
+        gens += [nw + mu_w * sw, nw - mu_w * sw]
     return all(in_cone(n + mu * t, gens) for n, t in map(normal_tangent, AZ))
 
 
 for phi, phi_w in [(25, 15), (30, 0.5), (30, 20.8), (36, 25), (40, 30)]:
     mu, mu_w = np.tan(np.radians(phi)), np.tan(np.radians(phi_w))
     angles = np.radians(np.arange(-89, 90, 1))
-    one = [np.degrees(th) for th in angles if safe((0,), th, mu, mu_w)]
-    two = sum(safe((0, m), th, mu, mu_w) for m in (1, 2) for th in angles)
-    span = f"{min(one):.0f}..{max(one):.0f} deg" if one else "none"
-    print(f"phi {phi:4.1f} phi_w {phi_w:4.1f}: one support missing: safe for {span}; "
-          f"two missing: safe at {two} of {2 * len(angles)} orientations")
+    for along in (False, True):
+        one = [np.degrees(th) for th in angles if safe((0,), th, mu, mu_w, along)]
+        two = sum(safe((0, m), th, mu, mu_w, along) for m in (1, 2) for th in angles)
+        span = f"{min(one):.0f}..{max(one):.0f} deg" if one else "none"
+        print(f"phi {phi:4.1f} phi_w {phi_w:4.1f} {'vertical + along-wall' if along else 'vertical only'} wall friction: "
+              f"one support missing: safe for {span}; two missing: safe at {two} of {2 * len(angles)} orientations")
