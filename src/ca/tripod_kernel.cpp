@@ -38,8 +38,6 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void first_draws_bl
         k.draw(pr, b.r[0][i], b.r[1][i], b.r[2][i], TripodKernel::amplification_cap2(fx, fy, fz), a, tau);
     for (int m = 0; m < 3; ++m) {
       const double am = rl.back(m, a), tm = rl.back(m, tau);
-      b.a[m][i] = am;
-      b.tau[m][i] = tm;
       for (int x = 0; x < 3; ++x) b.f[m][x][i] = k.force(m, x, am, tm);
     }
     b.accepted[i] = ok ? 1.0 : 0.0;
@@ -57,9 +55,6 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void frictionless_b
     const double a1 = N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz;
     const double a2 = N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz;
     const double tol = -negative_tolerance * std::sqrt(fx * fx + fy * fy + fz * fz);
-    b.a[0][i] = a0;
-    b.a[1][i] = a1;
-    b.a[2][i] = a2;
     for (int x = 0; x < 3; ++x) {
       b.f[0][x][i] = a0 * normal[0][x];
       b.f[1][x][i] = a1 * normal[1][x];

@@ -35,25 +35,24 @@ class TripodKernel {
   // symmetric in the sense above.
   TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse);
 
-  // Loads and random numbers in, one first draw per load out; SoA so that
-  // first_draws vectorises. a and tau are per contact (not relabelled).
+  // Loads and random numbers in, one split per load out; SoA so that the
+  // block loops vectorise. f is per contact (not relabelled).
   static constexpr int block_size = 64;
   struct Block {
     alignas(64) double fx[block_size], fy[block_size], fz[block_size];
     alignas(64) double r[3][block_size];
-    alignas(64) double a[3][block_size], tau[3][block_size];
     alignas(64) double accepted[block_size];  // 1 or 0
     alignas(64) double f[3][3][block_size];   // contact force m, component x, of an accepted entry
     std::int32_t cell[block_size];
   };
 
   // One draw for each of the first n loads of b (r: three uniforms in [0, 1)
-  // per load); accepted[i] = 1 with a, tau and f filled if it is admissible.
+  // per load); accepted[i] = 1 with f filled if it is admissible.
   void first_draws(Block& b, int n) const;
 
-  // The frictionless split c = N^-1 F of each of the first n loads of b into
-  // a and f; accepted[i] = 1 if no share pulls (beyond round-off, as
-  // split_normal).
+  // The frictionless split c = N^-1 F of each of the first n loads of b, as
+  // contact forces into f; accepted[i] = 1 if no share pulls (beyond
+  // round-off, as split_normal).
   void frictionless_shares(Block& b, int n) const;
 
   // The contact force of contact m from its magnitude and mobilised friction.
