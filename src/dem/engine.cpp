@@ -63,8 +63,7 @@ void Engine::open_outlet() {
 void Engine::step(bool record) {
   kick_drift();
   update_neighbours();
-  compute_forces(record);
-  kick();
+  compute_forces(record, 0.5 * s_.dt_s);  // with the closing half kick
   time_s_ += s_.dt_s;
   ++steps_;
 }
@@ -104,23 +103,6 @@ void Engine::update_neighbours() {
   if (lists_.pos_at_build.size() == p_.size() && max_disp2_ <= half_skin * half_skin) return;
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min);
   max_disp2_ = 0.0;
-}
-
-void Engine::kick() {
-  const double h = 0.5 * s_.dt_s;
-  Vec3* __restrict vel = p_.vel.data();
-  Vec3* __restrict omega = p_.omega.data();
-  const Vec3* __restrict force = p_.force.data();
-  const Vec3* __restrict torque = p_.torque.data();
-  const double* __restrict inv_mass = p_.inv_mass.data();
-  const double* __restrict inv_inertia = p_.inv_inertia.data();
-  for_each_grain(
-      p_.size(),
-      [&](std::size_t i) {
-        store(vel[i], v3(vel[i]) + h * inv_mass[i] * v3(force[i]));
-        store(omega[i], v3(omega[i]) + h * inv_inertia[i] * v3(torque[i]));
-      },
-      s_.parallel_min);
 }
 
 Energies Engine::energies() const {

@@ -40,7 +40,7 @@ constexpr V3 kMinusZero{-0.0, -0.0, -0.0};  // partner torque of an entry that d
 
 }  // namespace
 
-void Engine::compute_forces(bool record) {
+void Engine::compute_forces(bool record, double kick_h) {
   if (record) {
     const std::size_t n = p_.size();
     rec_.moment.assign(n, {0, 0, 0, 0, 0, 0});
@@ -53,11 +53,11 @@ void Engine::compute_forces(bool record) {
         using Law = std::decay_t<decltype(law)>;
         const bool rolling = law.grain.mu_roll > 0.0 || law.wall.mu_roll > 0.0;
         if (record)
-          forces<Law, true, true>(law);
+          forces<Law, true, true>(law, kick_h);
         else if (rolling)
-          forces<Law, false, true>(law);
+          forces<Law, false, true>(law, kick_h);
         else
-          forces<Law, false, false>(law);
+          forces<Law, false, false>(law, kick_h);
       },
       s_.law);
 }
@@ -78,7 +78,7 @@ PairArrays Engine::pair_arrays(const Law& law) {
 }
 
 template <class Law, bool Record, bool Rolling>
-void Engine::forces(const Law& law) {
+void Engine::forces(const Law& law, double kick_h) {
   if constexpr (std::is_same_v<Law, HookeLaw> && !Record && !Rolling) {
     std::uint32_t longest = 0;
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -88,14 +88,14 @@ void Engine::forces(const Law& law) {
       // Few contacts among the entries (grains falling apart): testing each
       // entry's flag is cheaper than adding its zeros, and well predicted.
       if (8 * touching < lists_.partner.size())
-        gather<Law, Record, Rolling, true>(law);
+        gather<Law, Record, Rolling, true>(law, kick_h);
       else
-        gather<Law, Record, Rolling>(law);
+        gather<Law, Record, Rolling>(law, kick_h);
       return;
     }
   }
   pair_pass<Law, Record, Rolling>(law);
-  gather<Law, Record, Rolling>(law);
+  gather<Law, Record, Rolling>(law, kick_h);
 }
 
 // Pass 1, per row grain i (parallel over rows; only i's own accumulators are
@@ -219,12 +219,13 @@ void Engine::pair_pass(const Law& law) {
 // name it as partner (-force and the torque the pair pass left for it), then
 // its wall contacts.
 template <class Law, bool Record, bool Rolling, bool Sparse>
-void Engine::gather(const Law& law) {
+void Engine::gather(const Law& law, double kick_h) {
   const double dt = s_.dt_s;
+  const double* __restrict inv_mass = p_.inv_mass.data();
   const PairConstants pc = law.wall;
   const Vec3* __restrict pos = p_.pos.data();
-  const Vec3* __restrict vel = p_.vel.data();
-  const Vec3* __restrict omega = p_.omega.data();
+  Vec3* __restrict vel = p_.vel.data();  // written by the closing half kick
+  Vec3* __restrict omega = p_.omega.data();
   const double* __restrict radius = p_.radius.data();
   const double* __restrict inv_inertia = p_.inv_inertia.data();
   Vec3* __restrict force = p_.force.data();
@@ -304,6 +305,10 @@ void Engine::gather(const Law& law) {
         }
         store(force[i], f);
         store(torque[i], t);
+        if (kick_h > 0.0) {  // the step's closing half kick (velocity Verlet)
+          store(vel[i], vi + kick_h * inv_mass[i] * f);
+          store(omega[i], wi + kick_h * inv_inertia[i] * t);
+        }
       },
       s_.parallel_min);
 }

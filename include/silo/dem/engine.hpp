@@ -5,7 +5,8 @@
 //   kick_drift   v += dt/2 F/m, omega += dt/2 T/I, x += dt v   (track max displacement)
 //   neighbours   rebuild the lists when a grain moved more than skin/2
 //   forces       gravity, grain-grain and grain-wall contacts, global damping
-//   kick         v += dt/2 F/m, omega += dt/2 T/I
+//   kick         v += dt/2 F/m, omega += dt/2 T/I   (in the force stage's
+//                gather, per grain once its force is final: one pass less)
 // (LIGGGHTS nve/sphere; the contact forces see the mid-step velocities.)
 // Spheres rotate freely (I = 2/5 m r^2, torque-free rotation of a sphere
 // needs no orientation). The force stage has two passes: every pair is
@@ -130,18 +131,20 @@ class Engine {
  private:
   void kick_drift();
   void update_neighbours();
-  void compute_forces(bool record);
+  // kick_h > 0: the step's closing half kick (v += kick_h F/m) is done in the
+  // gather, grain by grain, as soon as its force is final (one pass over the
+  // grains less; the operations of a separate kick pass, so the same bits).
+  void compute_forces(bool record, double kick_h = 0.0);
   // The force stage (forces.cpp); Rolling: rolling resistance on (either class).
   template <class Law, bool Record, bool Rolling>
-  void forces(const Law& law);
+  void forces(const Law& law, double kick_h);
   template <class Law>
   PairArrays pair_arrays(const Law& law);
   template <class Law, bool Record, bool Rolling>
   void pair_pass(const Law& law);
   // Sparse: skip the entries that do not touch by a test (few contacts).
   template <class Law, bool Record, bool Rolling, bool Sparse = false>
-  void gather(const Law& law);
-  void kick();
+  void gather(const Law& law, double kick_h);
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
 
   EngineSetup s_;
