@@ -11,6 +11,8 @@
 #
 # usage: tools/liggghts_compare.sh [NLAYERS=32] [SEGSTEPS=20000] [OUT=out/liggghts_compare]
 #   env: SILO=path/to/silo  DECK=path/to/in.silo_fill  CORES="1 2"
+#        REPORT_ONLY=1: no runs, only the report from what OUT already holds
+#        (log.npN and dump.final_npN from LIGGGHTS, silo_tN/ from silo)
 set -euo pipefail
 
 NLAYERS=${1:-32}
@@ -34,6 +36,7 @@ T_END=$(python3 -c "print($NSTEPS * 1e-5)")
 T_STOP=$(python3 -c "print(max($NSTEPS * 1e-5 - 0.02, 1e-5))")
 
 for np in $CORES; do
+  [ -n "${REPORT_ONLY:-}" ] && break
   echo "LIGGGHTS on $np core(s): $N grains, $NSTEPS steps" >&2
   (cd "$OUT" && if [ "$np" = 1 ]; then
       liggghts -in "$DECK" -var NLAYERS "$NLAYERS" -var NSEG 4 -var SEGSTEPS "$SEGSTEPS" -var TAG "np$np" \
