@@ -306,6 +306,11 @@ class Sweep {
   }
 
   SplitResult infeasible(const Vec3& F, const ContactSet& c) {
+    SplitResult w = split_wall_reversed(F, c);
+    if (w.ok) {
+      ++counters_.wall_reversed;
+      return w;
+    }
     double factor = 0.0;
     SplitResult r = split_relaxed(F, c, factor);
     ++counters_.relaxed;

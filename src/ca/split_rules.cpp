@@ -247,6 +247,18 @@ SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_t
   return split_friction(F, c);
 }
 
+SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c) {
+  ContactSet two_sided = c;
+  bool widened = false;
+  for (int j = 0; j < c.count; ++j)
+    if (c.t[j].z() == 1.0 && c.tau_hi[j] < c.mu[j]) {
+      two_sided.tau_hi[j] = c.mu[j];
+      widened = true;
+    }
+  if (!widened) return SplitResult{};
+  return split_friction(F, two_sided);
+}
+
 SplitResult split_relaxed(const Vec3& F, const ContactSet& c, double& factor) {
   for (double s : {1.25, 1.5, 2.0, 3.0}) {
     ContactSet wider = c;

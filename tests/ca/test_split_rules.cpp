@@ -242,6 +242,35 @@ TEST(SplitRules, SmoothWallFrictionIsOneSided) {
   }
 }
 
+// Where the one-sided wall friction admits no split, the full limit
+// |T| <= mu_w N may: the wall then holds the grain down. Such splits are
+// exact and within the wall's friction limit; the scan over loads finds
+// some (the test fails if it finds none or any invalid one).
+TEST(SplitRules, ReversedWallFrictionStaysWithinTheLimit) {
+  ContactSet c;
+  const ContactSet t = tripod(mu30);
+  c.add(t.n[0], mu30);
+  c.add(t.n[1], mu30);
+  c.add_wall(Vec3(0, -1, 0), 0.3);
+  ContactSet two_sided = c;
+  two_sided.tau_hi[2] = two_sided.mu[2];
+  int reversed = 0;
+  for (int a = 0; a < 72; ++a)
+    for (int b = 1; b < 36; ++b) {
+      const double az = a * pi / 36, el = b * pi / 36;  // all directions with F_z < 0 ... > 0
+      const Vec3 F(std::sin(el) * std::cos(az), std::sin(el) * std::sin(az), -std::cos(el));
+      const bool one_sided = split_friction(F, c).ok;
+      const SplitResult s = split_wall_reversed(F, c);
+      if (one_sided || !s.ok) continue;
+      ++reversed;
+      expect_valid(F, two_sided, s, "reversed wall friction");
+      EXPECT_GT(s.f[2].z(), 0.0);  // the grain drags the wall up: why one-sided failed
+    }
+  EXPECT_GT(reversed, 0);
+  // Without a smooth-wall contact there is nothing to widen.
+  EXPECT_FALSE(split_wall_reversed(Vec3(0.9, 0.0, -1.0), tripod(0.05)).ok);
+}
+
 TEST(SplitRules, RelaxedSplitKeepsEquilibriumExact) {
   ContactSet c = tripod(0.05);  // nearly frictionless: a tilted load is infeasible
   const Vec3 F(0.9, 0.0, -1.0);

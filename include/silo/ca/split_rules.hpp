@@ -82,6 +82,14 @@ SplitResult split_normal(const Vec3& F, const ContactSet& c);
 // ok = false if the load lies outside every friction cone combination.
 SplitResult split_friction(const Vec3& F, const ContactSet& c);
 
+// The same friction split with the smooth-wall contacts' one-sided range
+// widened to the full limit, tau in [-mu_w, mu_w]: the wall may also hold
+// the grain down (the grain drags the wall up). Statically admissible, only
+// against the filling history; the automaton uses it where the one-sided
+// range admits no split. ok = false if there is no smooth-wall contact or
+// still no split.
+SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c);
+
 // Where no split within the friction limits exists (a load tilted beyond the
 // cone of its supports, e.g. toward a wall grain with phi_w < phi), the
 // limits of all contacts are scaled by the smallest factor of 1.25, 1.5, 2, 3
