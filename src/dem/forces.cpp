@@ -17,6 +17,7 @@
 //    (`touching`), so a bed of static non-contacts costs a flag load.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "pair_arrays.hpp"
@@ -84,13 +85,11 @@ void Engine::forces(const Law& law, double kick_h) {
     for (std::size_t i = 0; i < p_.size(); ++i)
       longest = std::max(longest, lists_.offset[i + 1] - lists_.offset[i]);
     if (longest <= kMaxPairRow && !s_.scalar_pairs) {
-      const std::size_t touching = hooke_pair_pass(pair_arrays(law), p_.size(), s_.parallel_min);
       // Few contacts among the entries (grains falling apart): testing each
       // entry's flag is cheaper than adding its zeros, and well predicted.
-      if (8 * touching < lists_.partner.size())
-        gather<Law, Record, Rolling, true>(law, kick_h);
-      else
-        gather<Law, Record, Rolling>(law, kick_h);
+      // Decided by the last step's count (skipping zeros changes no bit).
+      last_touching_ = 8 * last_touching_ < lists_.partner.size() ? hooke_fused<true>(law, kick_h)
+                                                                  : hooke_fused<false>(law, kick_h);
       return;
     }
   }
@@ -219,7 +218,7 @@ void Engine::pair_pass(const Law& law) {
 // name it as partner (-force and the torque the pair pass left for it), then
 // its wall contacts.
 template <class Law, bool Record, bool Rolling, bool Sparse>
-void Engine::gather(const Law& law, double kick_h) {
+auto Engine::gather_body(const Law& law, double kick_h) {
   const double dt = s_.dt_s;
   const double* __restrict inv_mass = p_.inv_mass.data();
   const PairConstants pc = law.wall;
@@ -242,75 +241,128 @@ void Engine::gather(const Law& law, double kick_h) {
   Vec3* __restrict wall_xi = lists_.wall_xi.data();
   Vec3* __restrict wall_force = lists_.wall_force.data();
   Vec3* __restrict wall_point = lists_.wall_point.data();
+  return [=, this](std::size_t i) {
+    V3 f = v3(force[i]);
+    V3 t = v3(torque[i]);
+    for (std::uint32_t r = rev_offset[i]; r < rev_offset[i + 1]; ++r) {
+      const std::uint32_t e = rev_entry[r];
+      if constexpr (Sparse)
+        if (touching[e] == Touch::no) continue;  // skipping its zeros changes no bit
+      f -= v3(force_e[e]);                       // +0 and -0 when the entry does not touch: no change
+      t += v3(ptorque_e[e]);
+      if constexpr (Record) {
+        if (touching[e] == Touch::no) continue;
+        // The row grain a of e; the contact point lies at distance arm towards it
+        // (delta/2 recomputed exactly as the pair pass did).
+        const auto a = static_cast<std::size_t>(
+            std::upper_bound(lists_.offset.begin(), lists_.offset.end(), e) - lists_.offset.begin() - 1);
+        const Vec3 d = p_.pos[a] - p_.pos[i];
+        const double h = 0.5 * (p_.radius[a] + p_.radius[i] - std::sqrt(d.squaredNorm()));
+        const double arm = p_.radius[i] - h;
+        add_moment(rec_.moment[i], -lists_.force[e], arm * d.normalized());
+        rec_.contact_force_N[i] += lists_.force[e].norm();
+        ++rec_.contacts[i];
+      }
+    }
+    const V3 xi_pos = v3(pos[i]), vi = v3(vel[i]), wi = v3(omega[i]);
+    const double ri = radius[i];
+    for (std::uint32_t e = wall_offset[i]; e < wall_offset[i + 1]; ++e) {
+      const WallPoint3 w = s_.walls.nearest(wall_facet[e], pos[i]);
+      if (!w.counted || w.distance_m >= ri) {
+        wall_xi[e].setZero();
+        wall_force[e].setZero();
+        continue;
+      }
+      const V3 nrm = (xi_pos - v3(w.point)) / w.distance_m;  // from the wall to the grain
+      const double delta = ri - w.distance_m;
+      const double arm = ri - 0.5 * delta;
+      const V3 v_rel = vi - arm * cross(wi, nrm);
+      V3 xi = v3(wall_xi[e]);
+      const ContactForceV3 cf = contact_force<Law>(pc, delta, nrm, v_rel, dt, xi);
+      store(wall_xi[e], xi);
+      f += cf.force;
+      t -= arm * cross(nrm, cf.f_tangential);
+      diss_n[i] += cf.d_normal;
+      diss_t[i] += cf.d_tangential;
+      if constexpr (Rolling) {
+        if (pc.mu_roll > 0.0) {
+          const V3 t_r = rolling_torque(pc.mu_roll, cf.f_normal, pc.r_eff_m, wi, nrm, dt, inv_inertia[i]);
+          t += t_r;
+          diss_t[i] -= dot(t_r, wi) * dt;
+        }
+      }
+      store(wall_force[e], cf.force);
+      wall_point[e] = w.point;
+      if constexpr (Record) {
+        add_moment(rec_.moment[i], to_vec3(cf.force), w.point - p_.pos[i]);
+        rec_.elastic_J[i] += cf.e_elastic;
+        rec_.contact_force_N[i] += std::sqrt(squared_norm(cf.force));
+        ++rec_.contacts[i];
+      }
+    }
+    store(force[i], f);
+    store(torque[i], t);
+    if (kick_h > 0.0) {  // the step's closing half kick (velocity Verlet)
+      store(vel[i], vi + kick_h * inv_mass[i] * f);
+      store(omega[i], wi + kick_h * inv_inertia[i] * t);
+    }
+  };
+}
+
+template <class Law, bool Record, bool Rolling, bool Sparse>
+void Engine::gather(const Law& law, double kick_h) {
+  const std::uint32_t* rev_offset = lists_.rev_offset.data();
+  const std::uint32_t* wall_offset = lists_.wall_offset.data();
   for_each_grain_balanced(
       p_.size(), [&](std::size_t i) { return rev_offset[i] + wall_offset[i] + 2 * i; },
-      [&](std::size_t i) {
-        V3 f = v3(force[i]);
-        V3 t = v3(torque[i]);
-        for (std::uint32_t r = rev_offset[i]; r < rev_offset[i + 1]; ++r) {
-          const std::uint32_t e = rev_entry[r];
-          if constexpr (Sparse)
-            if (touching[e] == Touch::no) continue;  // skipping its zeros changes no bit
-          f -= v3(force_e[e]);                       // +0 and -0 when the entry does not touch: no change
-          t += v3(ptorque_e[e]);
-          if constexpr (Record) {
-            if (touching[e] == Touch::no) continue;
-            // The row grain a of e; the contact point lies at distance arm towards it
-            // (delta/2 recomputed exactly as the pair pass did).
-            const auto a = static_cast<std::size_t>(
-                std::upper_bound(lists_.offset.begin(), lists_.offset.end(), e) - lists_.offset.begin() - 1);
-            const Vec3 d = p_.pos[a] - p_.pos[i];
-            const double h = 0.5 * (p_.radius[a] + p_.radius[i] - std::sqrt(d.squaredNorm()));
-            const double arm = p_.radius[i] - h;
-            add_moment(rec_.moment[i], -lists_.force[e], arm * d.normalized());
-            rec_.contact_force_N[i] += lists_.force[e].norm();
-            ++rec_.contacts[i];
-          }
-        }
-        const V3 xi_pos = v3(pos[i]), vi = v3(vel[i]), wi = v3(omega[i]);
-        const double ri = radius[i];
-        for (std::uint32_t e = wall_offset[i]; e < wall_offset[i + 1]; ++e) {
-          const WallPoint3 w = s_.walls.nearest(wall_facet[e], pos[i]);
-          if (!w.counted || w.distance_m >= ri) {
-            wall_xi[e].setZero();
-            wall_force[e].setZero();
-            continue;
-          }
-          const V3 nrm = (xi_pos - v3(w.point)) / w.distance_m;  // from the wall to the grain
-          const double delta = ri - w.distance_m;
-          const double arm = ri - 0.5 * delta;
-          const V3 v_rel = vi - arm * cross(wi, nrm);
-          V3 xi = v3(wall_xi[e]);
-          const ContactForceV3 cf = contact_force<Law>(pc, delta, nrm, v_rel, dt, xi);
-          store(wall_xi[e], xi);
-          f += cf.force;
-          t -= arm * cross(nrm, cf.f_tangential);
-          diss_n[i] += cf.d_normal;
-          diss_t[i] += cf.d_tangential;
-          if constexpr (Rolling) {
-            if (pc.mu_roll > 0.0) {
-              const V3 t_r = rolling_torque(pc.mu_roll, cf.f_normal, pc.r_eff_m, wi, nrm, dt, inv_inertia[i]);
-              t += t_r;
-              diss_t[i] -= dot(t_r, wi) * dt;
-            }
-          }
-          store(wall_force[e], cf.force);
-          wall_point[e] = w.point;
-          if constexpr (Record) {
-            add_moment(rec_.moment[i], to_vec3(cf.force), w.point - p_.pos[i]);
-            rec_.elastic_J[i] += cf.e_elastic;
-            rec_.contact_force_N[i] += std::sqrt(squared_norm(cf.force));
-            ++rec_.contacts[i];
-          }
-        }
-        store(force[i], f);
-        store(torque[i], t);
-        if (kick_h > 0.0) {  // the step's closing half kick (velocity Verlet)
-          store(vel[i], vi + kick_h * inv_mass[i] * f);
-          store(omega[i], wi + kick_h * inv_inertia[i] * t);
-        }
+      gather_body<Law, Record, Rolling, Sparse>(law, kick_h), s_.parallel_min);
+}
+
+// The common case (Hooke, no rolling resistance, not recording) in one pass
+// over the grains: the pair pass of a block of rows, then the gather of its
+// grains. Rows hold partners j > i, so when rows [0, i] are done every entry
+// naming grain i has its force: the entries are gathered while they are
+// still in cache instead of in a second sweep through memory. On a team,
+// each thread takes a contiguous share of rows; a grain of its share that a
+// row of an earlier share names waits for the barrier. Each grain's sums
+// run in the same order as in pair pass + gather, so the same bits.
+template <bool Sparse>
+std::size_t Engine::hooke_fused(const HookeLaw& law, double kick_h) {
+  constexpr std::size_t rows_per_block = 16;
+  const std::size_t n = p_.size();
+  const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
+  const PairArrays arrays = pair_arrays(law);
+  const auto body = gather_body<HookeLaw, false, false, Sparse>(law, kick_h);
+  const std::uint32_t* offset = lists_.offset.data();
+  const std::uint32_t* rev_offset = lists_.rev_offset.data();
+  const std::uint32_t* rev_entry = lists_.rev_entry.data();
+  std::atomic<std::size_t> touching{0};  // an integer sum: the same in any order
+  for_each_thread_range(
+      blocks,
+      [&](std::size_t b) {
+        const std::size_t i = std::min(n, b * rows_per_block);
+        return offset[i] + rev_offset[i] + 3 * i;
       },
-      s_.parallel_min);
+      [&](std::size_t b0, std::size_t b1) {
+        const std::size_t r0 = std::min(n, b0 * rows_per_block), r1 = std::min(n, b1 * rows_per_block);
+        // Named by a row before this share (entries are numbered by row).
+        const auto waits = [&](std::size_t i) {
+          return rev_offset[i] < rev_offset[i + 1] && rev_entry[rev_offset[i]] < offset[r0];
+        };
+        std::size_t hits = 0;
+        for (std::size_t i0 = r0; i0 < r1; i0 += rows_per_block) {
+          const std::size_t i1 = std::min(r1, i0 + rows_per_block);
+          hits += hooke_rows(arrays, i0, i1);
+          for (std::size_t i = i0; i < i1; ++i)
+            if (!waits(i)) body(i);
+        }
+#pragma omp barrier
+        for (std::size_t i = r0; i < r1; ++i)
+          if (waits(i)) body(i);
+        touching.fetch_add(hits, std::memory_order_relaxed);
+      },
+      std::max<std::ptrdiff_t>(1, s_.parallel_min / static_cast<std::ptrdiff_t>(rows_per_block)));
+  return touching.load();
 }
 
 }  // namespace silo::dem

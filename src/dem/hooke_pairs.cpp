@@ -14,7 +14,6 @@
 // the same bits as the scalar pass — tested against it (test_engine.cpp).
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -207,27 +206,19 @@ struct HitResult {
 
 }  // namespace
 
-std::size_t hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min) {
-  const std::size_t blocks = (n + kBlockRows - 1) / kBlockRows;
-  std::atomic<std::size_t> touching{0};  // an integer sum: the same in any order
-  const std::uint32_t* offset = a.offset;
-  for_each_grain_balanced(
-      blocks,
-      [&](std::size_t b) { return offset[std::min(n, b * kBlockRows)] + 2 * std::min(n, b * kBlockRows); },
-      [&](std::size_t b) {
-        const PairArrays local = a;  // fields in registers, not reloaded after stores
-        const std::size_t end = std::min(n, (b + 1) * kBlockRows);
-        // Cut where the entries would overflow the hit buffers (every row
-        // fits: the caller checks kMaxPairRow).
-        for (std::size_t i0 = b * kBlockRows; i0 < end;) {
-          std::size_t i1 = i0 + 1;
-          while (i1 < end && local.offset[i1 + 1] - local.offset[i0] <= kMaxPairRow) ++i1;
-          touching.fetch_add(block(local, i0, i1), std::memory_order_relaxed);
-          i0 = i1;
-        }
-      },
-      std::max<std::ptrdiff_t>(1, parallel_min / static_cast<std::ptrdiff_t>(kBlockRows)));
-  return touching.load();
+std::size_t hooke_rows(const PairArrays& a, std::size_t begin, std::size_t end) {
+  const PairArrays local = a;  // fields in registers, not reloaded after stores
+  std::size_t touching = 0;
+  // Blocks of kBlockRows, cut where the entries would overflow the hit
+  // buffers (every row fits: the caller checks kMaxPairRow).
+  for (std::size_t i0 = begin; i0 < end;) {
+    const std::size_t block_end = std::min(end, i0 + kBlockRows);
+    std::size_t i1 = i0 + 1;
+    while (i1 < block_end && local.offset[i1 + 1] - local.offset[i0] <= kMaxPairRow) ++i1;
+    touching += block(local, i0, i1);
+    i0 = i1;
+  }
+  return touching;
 }
 
 }  // namespace silo::dem

@@ -32,7 +32,9 @@ struct PairArrays {
 // Rows of at most kMaxPairRow entries (its buffers' size; a longer row, far
 // beyond what a monodisperse bed has, sends the step to the scalar pass).
 inline constexpr std::uint32_t kMaxPairRow = 256;
-// Returns the number of touching pairs.
-std::size_t hooke_pair_pass(const PairArrays& a, std::size_t n, std::ptrdiff_t parallel_min);
+// Rows [begin, end) in blocks of up to 16 rows; returns the number of
+// touching pairs. The caller spreads ranges of rows over the threads (a row
+// writes only its own grain's sums and its entries).
+std::size_t hooke_rows(const PairArrays& a, std::size_t begin, std::size_t end);
 
 }  // namespace silo::dem

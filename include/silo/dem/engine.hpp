@@ -145,12 +145,17 @@ class Engine {
   // Sparse: skip the entries that do not touch by a test (few contacts).
   template <class Law, bool Record, bool Rolling, bool Sparse = false>
   void gather(const Law& law, double kick_h);
+  template <class Law, bool Record, bool Rolling, bool Sparse>
+  auto gather_body(const Law& law, double kick_h);  // the gather of one grain (forces.cpp)
+  template <bool Sparse>
+  std::size_t hooke_fused(const HookeLaw& law, double kick_h);
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
 
   EngineSetup s_;
   Particles p_;
   CellGrid grid_;
   NeighbourLists lists_;
+  std::size_t last_touching_ = 0;  // touching pairs at the last fused force stage (picks its gather)
   GrainRecord rec_;
   double max_disp2_ = 0.0;  // m^2, since the last build
   double time_s_ = 0.0;

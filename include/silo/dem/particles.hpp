@@ -33,21 +33,16 @@ void for_each_grain(std::size_t n, Body&& body, std::ptrdiff_t parallel_min = kP
   for (std::ptrdiff_t i = 0; i < sn; ++i) body(static_cast<std::size_t>(i));
 }
 
-// The same for loops whose iterations differ in work (the force passes):
-// the grains are sorted by cell with z slowest, so an even split by count
-// gives one thread the packed bottom of a bed and the other its falling top.
-// `work(i)` (non-decreasing, work(0) = 0) is the cost of iterations [0, i);
-// thread t of T takes the iterations whose cost lies in [t/T, (t+1)/T) of
-// the total. A static split, not a dynamic schedule: each thread keeps its
-// rows, and their data stays in its core's cache from step to step (a
-// dynamic schedule made two threads slower than one). Each iteration writes
-// only its own grain's results, so the result does not depend on the split.
-template <class Work, class Body>
-void for_each_grain_balanced(std::size_t n, Work&& work, Body&& body,
-                             std::ptrdiff_t parallel_min = kParallelMin) {
+// Calls range(begin, end) once on every thread of the team with its share
+// of [0, n), split by work as for_each_grain_balanced below, or once with [0, n) on one
+// thread when n < parallel_min. Every thread calls it, also with an empty
+// share, so `range` may hold a barrier (#pragma omp barrier).
+template <class Work, class Range>
+void for_each_thread_range(std::size_t n, Work&& work, Range&& range,
+                           std::ptrdiff_t parallel_min = kParallelMin) {
   const auto sn = static_cast<std::ptrdiff_t>(n);
   if (sn < parallel_min) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    range(std::size_t{0}, n);
     return;
   }
   const double total = double(work(n));
@@ -68,9 +63,28 @@ void for_each_grain_balanced(std::size_t n, Work&& work, Body&& body,
       }
       return lo;
     };
-    const std::size_t end = start(t + 1);
-    for (std::size_t i = start(t); i < end; ++i) body(i);
+    range(start(t), start(t + 1));
   }
+}
+
+// The same for loops whose iterations differ in work (the force passes):
+// the grains are sorted by cell with z slowest, so an even split by count
+// gives one thread the packed bottom of a bed and the other its falling top.
+// `work(i)` (non-decreasing, work(0) = 0) is the cost of iterations [0, i);
+// thread t of T takes the iterations whose cost lies in [t/T, (t+1)/T) of
+// the total. A static split, not a dynamic schedule: each thread keeps its
+// rows, and their data stays in its core's cache from step to step (a
+// dynamic schedule made two threads slower than one). Each iteration writes
+// only its own grain's results, so the result does not depend on the split.
+template <class Work, class Body>
+void for_each_grain_balanced(std::size_t n, Work&& work, Body&& body,
+                             std::ptrdiff_t parallel_min = kParallelMin) {
+  for_each_thread_range(
+      n, work,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) body(i);
+      },
+      parallel_min);
 }
 
 struct Particles {
