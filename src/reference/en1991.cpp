@@ -13,22 +13,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "number_text.hpp"
 #include "silo/common/error.hpp"
 #include "silo/common/vec.hpp"
 
 namespace silo::reference {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+using detail::fmt;
 
 void require_positive(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
@@ -163,6 +158,10 @@ const char* to_string(LoadCase c) {
       return "max_p_w";
     case LoadCase::max_p_v:
       return "max_p_v";
+    case LoadCase::max_hopper_filling:
+      return "max_hopper_filling";
+    case LoadCase::max_hopper_discharge:
+      return "max_hopper_discharge";
   }
   return "unknown";
 }
@@ -172,6 +171,13 @@ const char* to_string(LoadCase c) {
 //   max normal pressure on the vertical wall   (max_p_h): mu lower, K upper, phi_i lower
 //   max frictional traction on the wall        (max_p_w): mu upper, K upper, phi_i lower
 //   max vertical load on hopper or bottom      (max_p_v): mu lower, K lower, phi_i upper
+//   max hopper pressure on filling  (max_hopper_filling):   mu_h lower, K lower, phi_i lower
+//   max hopper pressure on discharge (max_hopper_discharge): mu_h lower, K upper, phi_i upper
+// The two hopper rows are not read in the standard: they are those of two
+// public implementations (a written specification's "T1"/"T2" and a Python
+// SiloCalcs class's max_hopper_filling/max_hopper_discharge), and the Dlubal
+// hopper example (knowledge base 001450) classifies and fills with K and mu
+// lower. With one wall class mu_h = mu.
 CharacteristicValues characteristic_values(const En1991Material& m, LoadCase c) {
   validate(m);
   const double K_u = m.K_m * m.a_K, K_l = m.K_m / m.a_K;
@@ -184,6 +190,10 @@ CharacteristicValues characteristic_values(const En1991Material& m, LoadCase c) 
       return {K_u, mu_u, phi_l};
     case LoadCase::max_p_v:
       return {K_l, mu_l, phi_u};
+    case LoadCase::max_hopper_filling:
+      return {K_l, mu_l, phi_l};
+    case LoadCase::max_hopper_discharge:
+      return {K_u, mu_l, phi_u};
   }
   throw std::logic_error("characteristic_values: unhandled LoadCase");
 }

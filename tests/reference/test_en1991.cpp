@@ -81,6 +81,16 @@ TEST(En1991, CharacteristicValuesPerLoadCase) {
   EXPECT_NEAR(v.K, 0.54 / 1.11, 1e-15);
   EXPECT_NEAR(v.mu, 0.38 / 1.16, 1e-15);
   EXPECT_NEAR(v.phi_i_deg, 30.0 * 1.12, 1e-13);
+  // The hopper rows: filling mu, K, phi_i all lower; discharge mu lower, K and phi_i upper.
+  const CharacteristicValues hf = characteristic_values(m, LoadCase::max_hopper_filling);
+  EXPECT_NEAR(hf.K, 0.54 / 1.11, 1e-15);
+  EXPECT_NEAR(hf.mu, 0.38 / 1.16, 1e-15);
+  EXPECT_NEAR(hf.phi_i_deg, 30.0 / 1.12, 1e-13);
+  const CharacteristicValues he = characteristic_values(m, LoadCase::max_hopper_discharge);
+  EXPECT_NEAR(he.K, 0.54 * 1.11, 1e-15);
+  EXPECT_NEAR(he.mu, 0.38 / 1.16, 1e-15);
+  EXPECT_NEAR(he.phi_i_deg, 30.0 * 1.12, 1e-13);
+  EXPECT_STREQ(to_string(LoadCase::max_hopper_discharge), "max_hopper_discharge");
 }
 
 // Worked example, by hand. Wheat (gamma_u = 9.0 kN/m^3, K_m = 0.54, a_K = 1.11,

@@ -16,8 +16,11 @@ enum class Slenderness { slender, intermediate, squat, retaining };
 Slenderness classify_slenderness(double hc_over_dc);
 const char* to_string(Slenderness s);
 
-// Table 3.1: which extreme of each property gives the extreme of a load.
-enum class LoadCase { max_p_h, max_p_w, max_p_v };
+// Table 3.1: which extreme of each property gives the extreme of a load: on
+// the vertical wall (max_p_h, max_p_w), on the hopper or bottom (max_p_v), on
+// the hopper wall during filling and during discharge (§6; the hopper wall's
+// mu_h is the wall's mu here: one wall class for barrel and hopper).
+enum class LoadCase { max_p_h, max_p_w, max_p_v, max_hopper_filling, max_hopper_discharge };
 const char* to_string(LoadCase c);
 
 // Mean values and conversion factors of one material (Annex E, Table E.1),
@@ -43,6 +46,8 @@ struct CharacteristicValues {
 //   max_p_h: mu lower, K upper, phi_i lower
 //   max_p_w: mu upper, K upper, phi_i lower
 //   max_p_v: mu lower, K lower, phi_i upper
+//   max_hopper_filling:   mu lower, K lower, phi_i lower
+//   max_hopper_discharge: mu lower, K upper, phi_i upper
 CharacteristicValues characteristic_values(const En1991Material& m, LoadCase c);
 
 struct En1991Silo {
