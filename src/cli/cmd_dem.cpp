@@ -173,7 +173,10 @@ int run_dem(const CommonOptions& opts) {
   LayerProfile profile = dem::band_profile(r.sums, r.layout);
   // A bed that has not settled (a short run) may have no bulk slab to measure.
   const double phi_ref = r.layout.packing_bulk > 0 ? r.layout.packing_bulk : c.reference.packing_fraction;
-  const auto ref = io::make_reference_setup(c, phi_ref);
+  auto ref = io::make_reference_setup(c, phi_ref);
+  // The hopper's bands get the hopper references: the transition (z = 0 in
+  // DEM coordinates) lies the settled surface's height below the surface.
+  io::set_hopper_transition(ref, r.layout.surface_z_m);
   io::add_reference_columns(profile, ref);
   std::vector<double> z, ph;
   for (const auto& row : profile.rows) {

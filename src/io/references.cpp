@@ -1,11 +1,85 @@
 #include "silo/io/references.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "silo/common/vec.hpp"
 
 namespace silo::io {
+namespace {
+
+// The hopper of DESIGN §1: the section scaled about the outlet centre from 1
+// at the transition to k = outlet/d_c at the floor, linearly, so the scale is
+// 0 (the virtual apex) hopper_height/(1 - k) below the transition, and
+// tan(beta) = (d_c/2)/h_h at the inscribed circle (SiloGeometry's half-angle).
+// S: (6.9) conical under a circle; (6.11) 1 + b/a under a rectangle of sides
+// a >= b (b/a = 1: the square pyramid's 2); (6.9) S = 2 for every other
+// section too: a pyramid to a point has the cone's A ~ x^2, which is where
+// S = 2 comes from, exact where every facet has the same slope (a regular
+// polygon about its centre) and an approximation otherwise (the standard
+// gives no rule for other planforms). beta at the inscribed circle is the
+// steepest facet's for a centred outlet in a convex section.
+HopperReference hopper_geometry(const Config& c) {
+  using reference::HopperPlanform;
+  const geometry::SiloGeometry& g = c.silo;
+  HopperReference h;
+  h.geometry.beta_deg = g.hopper_half_angle_deg();
+  h.geometry.h_h_m = g.hopper_height_m / (1.0 - g.hopper_outlet_m / g.section.inscribed_diameter_m());
+  if (c.shape == "circle") {
+    h.planform = "conical";
+    h.geometry.S = reference::hopper_shape_factor(HopperPlanform::conical);
+  } else if (c.shape == "rectangle") {
+    const Vec2 size = g.section.bbox_max() - g.section.bbox_min();
+    h.planform = "rectangular pyramidal";
+    h.geometry.S = reference::hopper_shape_factor(HopperPlanform::rectangular_pyramid,
+                                                  size.minCoeff() / size.maxCoeff());
+  } else {
+    h.planform = "pyramidal";
+    h.geometry.S = reference::hopper_shape_factor(HopperPlanform::square_pyramid);
+  }
+  return h;
+}
+
+// The loads for the transition depth z_t. The fill's top boundary, where
+// p_v = p_vft, is the transition (x = h_h) if the surface lies above it, else
+// the surface itself with p_vft = 0: (6.7) with h_h := the surface's height
+// above the apex (the same slice equilibrium; EN 1991-4 assumes a hopper
+// filled to the transition).
+void compute_hopper_loads(HopperReference& h, const ReferenceSetup& r) {
+  using reference::LoadCase;
+  const double z_t = h.transition_depth_m;
+  const bool covered = z_t > 0.0;
+  h.x_top_m = std::max(h.geometry.h_h_m + std::min(z_t, 0.0), 1e-9 * h.geometry.h_h_m);
+  reference::HopperGeometry top = h.geometry;
+  top.h_h_m = h.x_top_m;
+  // EN 1991-4: characteristic values, gamma_u; the class by the lower K and
+  // mu_h (6.1), which are the filling case's.
+  const auto vf = reference::characteristic_values(r.en1991, LoadCase::max_hopper_filling);
+  const auto ve = reference::characteristic_values(r.en1991, LoadCase::max_hopper_discharge);
+  const double gamma_u = r.en1991.gamma_u_N_m3;
+  auto p_vft = [&](LoadCase c) {  // (6.2) with the vertical wall's p_vf at z = h_c (6.1.2(2))
+    return covered ? h.C_b * reference::en1991_pressures(r.en1991, r.en1991_silo, c, z_t).p_vf_Pa : 0.0;
+  };
+  h.en1991_class = reference::classify_hopper(top.beta_deg, vf.K, vf.mu);
+  h.filling = reference::hopper_filling(h.en1991_class, {gamma_u, vf.K, vf.mu, vf.phi_i_deg}, top,
+                                        p_vft(LoadCase::max_hopper_filling));
+  h.discharge = reference::hopper_discharge(h.en1991_class, {gamma_u, ve.K, ve.mu, ve.phi_i_deg}, top,
+                                            p_vft(LoadCase::max_hopper_discharge), h.filling);
+  // Janssen: the mean values (K by reference.K_rule, mu_w, the model's gamma)
+  // and C_b = 1, from Janssen's own p_v at the transition.
+  const reference::JanssenParams& j = r.janssen;
+  h.janssen_class = reference::classify_hopper(top.beta_deg, j.K, j.mu_w);
+  h.janssen =
+      reference::hopper_filling(h.janssen_class, {j.unit_weight_N_m3, j.K, j.mu_w, r.en1991.phi_im_deg}, top,
+                                covered ? reference::janssen(j, z_t).p_v_Pa : 0.0);
+}
+
+}  // namespace
+
+double HopperReference::x_of_depth(double z_m) const {
+  return x_top_m - (z_m - std::max(transition_depth_m, 0.0));
+}
 
 ReferenceSetup make_reference_setup(const Config& c, double packing_fraction, UnitWeightBasis basis) {
   ReferenceSetup r;
@@ -30,7 +104,19 @@ ReferenceSetup make_reference_setup(const Config& c, double packing_fraction, Un
   const double slender = r.en1991_silo.h_c_m / r.en1991_silo.d_c_m;
   r.slenderness = reference::classify_slenderness(slender);
   r.discharge = reference::discharge_factors(slender);
+  if (c.silo.has_hopper()) {
+    r.hopper = hopper_geometry(c);
+    r.hopper->transition_depth_m = r.en1991_silo.h_c_m;  // the fill level with the wall top
+    compute_hopper_loads(*r.hopper, r);
+  }
   return r;
+}
+
+void set_hopper_transition(ReferenceSetup& r, double transition_depth_m) {
+  if (!r.hopper) return;
+  r.hopper->transition_depth_m = transition_depth_m;
+  r.hopper->rows = true;
+  compute_hopper_loads(*r.hopper, r);
 }
 
 void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
@@ -39,6 +125,21 @@ void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
   for (std::size_t i = 0; i < n; ++i) {
     // Above the equivalent surface (the slope of a heap) the references are zero.
     const double z = std::max(0.0, profile.rows[i].z_m);
+    if (r.hopper && r.hopper->rows && z > r.hopper->transition_depth_m) {
+      const double x = r.hopper->x_of_depth(z);
+      const auto j = reference::hopper_pressures(r.hopper->janssen, x);
+      const auto f = reference::hopper_pressures(r.hopper->filling, x);
+      const auto e = reference::hopper_pressures(r.hopper->discharge, x);
+      pv[i] = j.p_v_Pa;
+      ph[i] = j.p_n_Pa;
+      pw[i] = j.p_t_Pa;
+      phf[i] = f.p_n_Pa;
+      pwf[i] = f.p_t_Pa;
+      pvf[i] = f.p_v_Pa;
+      phe[i] = e.p_n_Pa;
+      pwe[i] = e.p_t_Pa;
+      continue;
+    }
     const auto j = reference::janssen(r.janssen, z);
     pv[i] = j.p_v_Pa;
     ph[i] = j.p_h_Pa;
@@ -61,6 +162,49 @@ void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
   profile.add_column("p_he_en1991_Pa", std::move(phe));
   profile.add_column("p_we_en1991_Pa", std::move(pwe));
 }
+
+namespace {
+
+nlohmann::json load_json(const reference::HopperLoad& l, const char* F_name) {
+  return {{"mu_heff", l.mu_heff}, {F_name, l.F}, {"n", l.n}, {"p_vft_Pa", l.p_vft_Pa}};
+}
+
+nlohmann::json hopper_summary(const HopperReference& h, const reference::En1991Material& m) {
+  using reference::LoadCase;
+  nlohmann::json cases = nlohmann::json::object();
+  for (LoadCase c : {LoadCase::max_hopper_filling, LoadCase::max_hopper_discharge}) {
+    const auto v = reference::characteristic_values(m, c);
+    cases[reference::to_string(c)] = {{"K", v.K}, {"mu_h", v.mu}, {"phi_i_deg", v.phi_i_deg}};
+  }
+  const auto vf = reference::characteristic_values(m, LoadCase::max_hopper_filling);
+  nlohmann::json discharge = load_json(h.discharge, "F_e");
+  if (h.en1991_class == reference::HopperClass::steep) {
+    discharge["epsilon_deg"] = h.discharge.epsilon_deg;
+    discharge["rule"] = "steep: Walker's F_e (6.21)-(6.23), n (6.8)";
+  } else {
+    discharge["rule"] = "shallow: the filling loads (6.4.3)";
+  }
+  return {{"planform", h.planform},
+          {"beta_deg", h.geometry.beta_deg},
+          {"h_h_m", h.geometry.h_h_m},
+          {"S", h.geometry.S},
+          {"b", reference::kHopperB},
+          {"C_b", h.C_b},
+          {"transition_depth_m", h.transition_depth_m},
+          {"top_above_apex_m", h.x_top_m},
+          {"rows", h.rows ? "the rows deeper than transition_depth_m" : "none (this model has no hopper)"},
+          {"en1991",
+           {{"class", reference::to_string(h.en1991_class)},
+            {"tan_beta", std::tan(deg_to_rad(h.geometry.beta_deg))},
+            {"steep_limit_tan_beta", reference::steep_limit_tan_beta(vf.K, vf.mu)},
+            {"filling", load_json(h.filling, "F_f")},
+            {"discharge", discharge},
+            {"load_cases", cases}}},
+          {"janssen",
+           {{"class", reference::to_string(h.janssen_class)}, {"filling", load_json(h.janssen, "F_f")}}}};
+}
+
+}  // namespace
 
 nlohmann::json reference_summary(const ReferenceSetup& r) {
   using reference::LoadCase;
@@ -91,6 +235,7 @@ nlohmann::json reference_summary(const ReferenceSetup& r) {
                  {"C_h", r.discharge.C_h},
                  {"C_w", r.discharge.C_w},
                  {"load_cases", cases}};
+  if (r.hopper) j["hopper"] = hopper_summary(*r.hopper, r.en1991);
   return j;
 }
 

@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "../cli/run_silo.hpp"
 #include "silo/common/vec.hpp"
+#include "silo/io/config.hpp"
+#include "silo/io/references.hpp"
 
 namespace silo {
 namespace {
@@ -73,6 +77,86 @@ TEST(DemCli, AnUnsettledBedStillGetsItsReferences) {
   EXPECT_EQ(s["stop"]["reason"], "time_limit");
   EXPECT_EQ(s["packing"]["bulk"], 0.0);
   EXPECT_EQ(s["packing"]["references"], 0.6);
+}
+
+// dem_layers.csv as columns by name.
+std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k)
+      cols[names[k]].push_back(std::stod(cell));
+  }
+  return cols;
+}
+
+TEST(DemCli, HopperBandsCarryTheHopperReferences) {
+  // The tiny square (4 d) over a hopper 2 d deep to a 2 d outlet, 60 grains
+  // (as Filling.SettledHopperCarriesItsWeight). The bands deeper than the
+  // transition (the settled surface's height above the hopper top) carry EN
+  // 1991-4 §6 in the reference columns: recomputed here from the same config,
+  // the run's surface and packing (from the summary, exact) through the io
+  // API. The CSV has 10 significant digits (value and z: ~5e-10 relative
+  // each, the slope of the profile over the band amplifies z's by < 10):
+  // tolerance 1e-8 relative.
+  const auto out = scratch_dir("dem_hopper");
+  const std::string sets =
+      " --set silo.height=0.05 --set silo.hopper_height=0.012 --set silo.hopper_outlet=0.012"
+      " --set dem.grains=60 --set dem.max_time=1.5 --set dem.average_time=0";
+  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() + sets,
+                          "dem_hopper");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  const double z_t = s["packing"]["surface_height_m"], phi = s["packing"]["references"];
+  const auto& hs = s["references"]["hopper"];
+  EXPECT_EQ(hs["transition_depth_m"].get<double>(), z_t);
+  EXPECT_EQ(hs["planform"], "pyramidal");
+  EXPECT_EQ(hs["S"], 2.0);
+
+  io::RawConfig raw;
+  for (const auto& [k, v] : std::map<std::string, std::string>{{"silo.shape", "square"},
+                                                               {"silo.side", "0.024"},
+                                                               {"silo.height", "0.05"},
+                                                               {"silo.hopper_height", "0.012"},
+                                                               {"silo.hopper_outlet", "0.012"},
+                                                               {"material.grain_diameter", "0.006"},
+                                                               {"material.density", "1150"},
+                                                               {"material.friction_angle", "26.565"},
+                                                               {"material.wall_friction_angle", "26.565"}})
+    raw.set(k, v);
+  io::ReferenceSetup ref = io::make_reference_setup(io::build_config(raw), phi);
+  io::set_hopper_transition(ref, z_t);
+  EXPECT_EQ(hs["en1991"]["filling"]["n"].get<double>(), ref.hopper->filling.n);
+
+  const auto cols = read_columns(slurp_file(out / "dem_layers.csv"));
+  LayerProfile expected;
+  for (std::size_t i = 0; i < cols.at("z_m").size(); ++i)
+    expected.rows.push_back({0, cols.at("z_m")[i], 0, 0, 0});
+  io::add_reference_columns(expected, ref);
+  int hopper_rows = 0;
+  for (std::size_t i = 0; i < expected.rows.size(); ++i) {
+    const double z = expected.rows[i].z_m;
+    for (const auto& name : expected.extra_order) {
+      const double want = expected.extra_columns.at(name)[i], got = cols.at(name)[i];
+      EXPECT_NEAR(got, want, 1e-8 * std::abs(want) + 1e-12) << name << " z = " << z;
+    }
+    if (z <= z_t) continue;
+    ++hopper_rows;
+    // ... and they are the hopper's formulas, not the vertical wall's at that depth.
+    const auto wall =
+        reference::en1991_pressures(ref.en1991, ref.en1991_silo, reference::LoadCase::max_p_h, z);
+    EXPECT_NE(cols.at("p_hf_en1991_Pa")[i], wall.p_hf_Pa) << "z = " << z;
+    const double x = ref.hopper->x_of_depth(z);
+    EXPECT_GT(x, 0.0);
+    EXPECT_NEAR(cols.at("p_hf_en1991_Pa")[i], reference::hopper_pressures(ref.hopper->filling, x).p_n_Pa,
+                1e-8 * cols.at("p_hf_en1991_Pa")[i]);
+  }
+  EXPECT_GE(hopper_rows, 1);
 }
 
 TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {
