@@ -174,12 +174,17 @@ int run_dem(const CommonOptions& opts) {
   // A bed that has not settled (a short run) may have no bulk slab to measure.
   const double phi_ref = r.layout.packing_bulk > 0 ? r.layout.packing_bulk : c.reference.packing_fraction;
   auto ref = io::make_reference_setup(c, phi_ref);
-  // The hopper's bands get the hopper references: the transition (z = 0 in
-  // DEM coordinates) lies the settled surface's height below the surface.
-  io::set_hopper_transition(ref, r.layout.surface_z_m);
+  // EN 1991-4's h_c is the settled fill's height above the floor or the
+  // hopper top (z = 0 in DEM coordinates), not the wall's; the hopper's bands
+  // get the hopper references, the transition lying h_c below the surface.
+  io::set_fill_height(ref, r.layout.surface_z_m);
   io::add_reference_columns(profile, ref);
+  // Janssen's law is for the vertical walls: a hopper band's p_h_Pa is the
+  // pressure normal to the sloping facet, so it stays out of the fit (the
+  // rule add_reference_columns uses: band centre below the transition).
   std::vector<double> z, ph;
   for (const auto& row : profile.rows) {
+    if (c.silo.has_hopper() && row.z_m > r.layout.surface_z_m) continue;
     z.push_back(row.z_m);
     ph.push_back(row.p_h_Pa);
   }

@@ -119,6 +119,14 @@ void set_hopper_transition(ReferenceSetup& r, double transition_depth_m) {
   compute_hopper_loads(*r.hopper, r);
 }
 
+void set_fill_height(ReferenceSetup& r, double h_c_m) {
+  r.en1991_silo.h_c_m = h_c_m;
+  const double slender = h_c_m / r.en1991_silo.d_c_m;
+  r.slenderness = reference::classify_slenderness(slender);
+  r.discharge = reference::discharge_factors(slender);
+  set_hopper_transition(r, h_c_m);
+}
+
 void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
   const std::size_t n = profile.rows.size();
   std::vector<double> pv(n), ph(n), pw(n), phf(n), pwf(n), pvf(n), phe(n), pwe(n);

@@ -130,7 +130,7 @@ TEST(DemCli, HopperBandsCarryTheHopperReferences) {
                                                                {"material.wall_friction_angle", "26.565"}})
     raw.set(k, v);
   io::ReferenceSetup ref = io::make_reference_setup(io::build_config(raw), phi);
-  io::set_hopper_transition(ref, z_t);
+  io::set_fill_height(ref, z_t);
   EXPECT_EQ(hs["en1991"]["filling"]["n"].get<double>(), ref.hopper->filling.n);
 
   const auto cols = read_columns(slurp_file(out / "dem_layers.csv"));
@@ -157,6 +157,8 @@ TEST(DemCli, HopperBandsCarryTheHopperReferences) {
                 1e-8 * cols.at("p_hf_en1991_Pa")[i]);
   }
   EXPECT_GE(hopper_rows, 1);
+  // Janssen's fit is for the vertical walls: the hopper bands stay out of it.
+  EXPECT_EQ(s["fit"]["p_h"]["points"].get<int>(), static_cast<int>(expected.rows.size()) - hopper_rows);
 }
 
 TEST(DemCli, BadDemInputExitsTwoNamingTheKey) {

@@ -173,3 +173,32 @@ TEST(References, SummaryReportsTheHopper) {
 }
 
 }  // namespace
+
+// A fill that ends below the wall top (the DEM's): EN 1991-4's h_c is the
+// fill's height, so a 15 m wall (h_c/d_c = 2.5: slender, eqs. 5.1-5.6)
+// filled to 4 m is squat (0.67: eqs. 5.71-5.80), and the EN columns are the
+// squat formulas with that h_c (the same function calls: exact).
+TEST(References, FillHeightSetsTheSlendernessClass) {
+  RawConfig raw = flat_floor();
+  raw.set("silo.height", "15");
+  const Config c = build_config(raw);
+  ReferenceSetup r = make_reference_setup(c, 0.6);
+  EXPECT_EQ(r.slenderness, reference::Slenderness::slender);
+  set_fill_height(r, 4.0);
+  EXPECT_EQ(r.slenderness, reference::Slenderness::squat);
+  EXPECT_EQ(r.en1991_silo.h_c_m, 4.0);
+  EXPECT_EQ(r.discharge.C_h, reference::discharge_factors(4.0 / r.en1991_silo.d_c_m).C_h);
+  LayerProfile p = rows_at({1.0, 3.0});
+  add_reference_columns(p, r);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto h =
+        reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_h, p.rows[i].z_m);
+    EXPECT_EQ(col(p, "p_hf_en1991_Pa", i), h.p_hf_Pa);
+  }
+  // ... and they differ from the wall-top fill's at the same depth.
+  const ReferenceSetup full = make_reference_setup(c, 0.6);
+  LayerProfile q = rows_at({1.0, 3.0});
+  add_reference_columns(q, full);
+  EXPECT_NE(col(p, "p_hf_en1991_Pa", 1), col(q, "p_hf_en1991_Pa", 1));
+  EXPECT_NE(col(p, "p_he_en1991_Pa", 1), col(q, "p_he_en1991_Pa", 1));
+}

@@ -62,6 +62,13 @@ ReferenceSetup make_reference_setup(const Config& c, double packing_fraction,
 // height above the hopper top). No effect without a hopper.
 void set_hopper_transition(ReferenceSetup& r, double transition_depth_m);
 
+// A model whose fill ends below the wall top (the DEM settles where it
+// settles): EN 1991-4's h_c is the fill's height above the transition, not
+// the wall's, and with it the slenderness class and the discharge factors;
+// with a hopper, the transition lies h_c below the surface
+// (set_hopper_transition).
+void set_fill_height(ReferenceSetup& r, double h_c_m);
+
 // Adds p_v/p_h/p_w_janssen_Pa and the EN 1991-4 columns at the rows' depths:
 // p_hf (load case max p_h), p_wf (max p_w), p_vf (max p_v), p_he, p_we.
 // Rows in the hopper (set_hopper_transition) take EN 1991-4 §6 instead, each
