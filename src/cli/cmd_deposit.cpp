@@ -70,7 +70,10 @@ int run_deposit(const CommonOptions& opts) {
   const double z_s = deposit::equivalent_surface_m(pk, section, phi);
   LayerProfile profile = deposit::band_profile(pk, f, section, d_mean, z_s, setup.forces.density_kg_m3,
                                                setup.forces.gravity_m_s2);
-  const auto ref = io::make_reference_setup(c, phi);
+  auto ref = io::make_reference_setup(c, phi);
+  // The packing ends where its grains do: EN 1991-4's h_c is its equivalent
+  // surface's height, not the wall's (as in silo dem).
+  io::set_fill_height(ref, z_s);
   io::add_reference_columns(profile, ref);
   std::vector<double> z, ph;
   for (const auto& r : profile.rows) z.push_back(r.z_m), ph.push_back(r.p_h_Pa);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "../cli/run_silo.hpp"
 
 using silo::test::run_silo;
@@ -90,4 +92,7 @@ TEST(DepositCli, RunWritesEveryFileAndSameSeedSameBytes) {
   for (const char* key : {"\"grains\": 1500", "\"balance_residual\"", "\"grains_per_second\"",
                           "\"failed_grains\"", "\"packing_fraction\"", "\"K_eff\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
+  // EN 1991-4's h_c is the packing's equivalent surface height, not the wall's.
+  const auto j = nlohmann::json::parse(summary);
+  EXPECT_EQ(j["references"]["en1991"]["h_c_m"].get<double>(), j["model"]["surface_m"].get<double>());
 }
