@@ -328,7 +328,7 @@ void Engine::gather(const Law& law, double kick_h) {
 // run in the same order as in pair pass + gather, so the same bits.
 template <bool Sparse>
 std::size_t Engine::hooke_fused(const HookeLaw& law, double kick_h) {
-  constexpr std::size_t rows_per_block = 16;
+  constexpr std::size_t rows_per_block = kBlockRows;
   const std::size_t n = p_.size();
   const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   const PairArrays arrays = pair_arrays(law);

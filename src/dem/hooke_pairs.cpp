@@ -69,8 +69,6 @@ struct D3 {
   out.z() = v.z[lane];
 }
 
-constexpr std::uint32_t kBlockRows = 16;  // rows per block
-
 // One contact's results for its row's sum.
 struct HitResult {
   double f[3], t[3];  // force on the row grain, arm_i n x F_t

@@ -32,6 +32,8 @@ struct PairArrays {
 // Rows of at most kMaxPairRow entries (its buffers' size; a longer row, far
 // beyond what a monodisperse bed has, sends the step to the scalar pass).
 inline constexpr std::uint32_t kMaxPairRow = 256;
+// Rows per block of the pair pass (and of the fused pass's gathers).
+inline constexpr std::uint32_t kBlockRows = 16;
 // Rows [begin, end) in blocks of up to 16 rows; returns the number of
 // touching pairs. The caller spreads ranges of rows over the threads (a row
 // writes only its own grain's sums and its entries).
