@@ -251,7 +251,7 @@ SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c) {
   ContactSet two_sided = c;
   bool widened = false;
   for (int j = 0; j < c.count; ++j)
-    if (c.t[j].z() == 1.0 && c.tau_hi[j] < c.mu[j]) {
+    if (c.is_smooth_wall(j) && c.tau_hi[j] < c.mu[j]) {
       two_sided.tau_hi[j] = c.mu[j];
       widened = true;
     }
@@ -279,7 +279,7 @@ SplitResult split_relaxed(const Vec3& F, const ContactSet& c, double& factor) {
   // Equilibrium stays exact and, unlike a split with tension, the error
   // cannot grow from layer to layer.
   for (int j = 0; j < c.count; ++j)
-    if (c.t[j].z() == 1.0) {
+    if (c.is_smooth_wall(j)) {
       r.f[j] = F;
       return r;
     }

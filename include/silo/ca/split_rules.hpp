@@ -43,6 +43,7 @@ struct ContactSet {
   // against the wall, so wall friction holds the grain up: the grain pushes
   // the wall down, tau in [-mu_w, 0].
   void add_wall(const Vec3& normal, double friction);
+  bool is_smooth_wall(int j) const { return t[j].z() == 1.0; }  // add_wall's tangent is e_z
   // For three contacts, cached cross products of the pairs (k, l) =
   // (j+1, j+2): n_k x n_l, t_k x n_l, n_k x t_l, t_k x t_l at [4 j .. 4 j + 3],
   // the orientation sign of (n_0, n_1, n_2), and the coefficients of
