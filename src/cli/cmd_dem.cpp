@@ -180,11 +180,10 @@ int run_dem(const CommonOptions& opts) {
   io::set_fill_height(ref, r.layout.surface_z_m);
   io::add_reference_columns(profile, ref);
   // Janssen's law is for the vertical walls: a hopper band's p_h_Pa is the
-  // pressure normal to the sloping facet, so it stays out of the fit (the
-  // rule add_reference_columns uses: band centre below the transition).
+  // pressure normal to the sloping facet, so it stays out of the fit.
   std::vector<double> z, ph;
   for (const auto& row : profile.rows) {
-    if (c.silo.has_hopper() && row.z_m > r.layout.surface_z_m) continue;
+    if (io::is_hopper_row(ref, row.z_m)) continue;
     z.push_back(row.z_m);
     ph.push_back(row.p_h_Pa);
   }

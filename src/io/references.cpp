@@ -127,13 +127,17 @@ void set_fill_height(ReferenceSetup& r, double h_c_m) {
   set_hopper_transition(r, h_c_m);
 }
 
+bool is_hopper_row(const ReferenceSetup& r, double z_m) {
+  return r.hopper && r.hopper->rows && std::max(0.0, z_m) > r.hopper->transition_depth_m;
+}
+
 void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
   const std::size_t n = profile.rows.size();
   std::vector<double> pv(n), ph(n), pw(n), phf(n), pwf(n), pvf(n), phe(n), pwe(n);
   for (std::size_t i = 0; i < n; ++i) {
     // Above the equivalent surface (the slope of a heap) the references are zero.
     const double z = std::max(0.0, profile.rows[i].z_m);
-    if (r.hopper && r.hopper->rows && z > r.hopper->transition_depth_m) {
+    if (is_hopper_row(r, z)) {
       const double x = r.hopper->x_of_depth(z);
       const auto j = reference::hopper_pressures(r.hopper->janssen, x);
       const auto f = reference::hopper_pressures(r.hopper->filling, x);

@@ -69,6 +69,10 @@ void set_hopper_transition(ReferenceSetup& r, double transition_depth_m);
 // (set_hopper_transition).
 void set_fill_height(ReferenceSetup& r, double h_c_m);
 
+// A row at depth z_m (below the equivalent surface) lies in the hopper
+// (after set_hopper_transition): its columns take the hopper's values.
+bool is_hopper_row(const ReferenceSetup& r, double z_m);
+
 // Adds p_v/p_h/p_w_janssen_Pa and the EN 1991-4 columns at the rows' depths:
 // p_hf (load case max p_h), p_wf (max p_w), p_vf (max p_v), p_he, p_we.
 // Rows in the hopper (set_hopper_transition) take EN 1991-4 §6 instead, each
