@@ -3,19 +3,14 @@
 // header). Nine significant digits: enough to tell two nearly equal values
 // apart in a "must be smaller than" message, short enough to read.
 
-#include <sstream>
 #include <string>
 
+#include "silo/common/number_text.hpp"
 #include "silo/common/vec.hpp"
 
 namespace silo::geometry::detail {
 
-inline std::string num(double x) {
-  std::ostringstream s;
-  s.precision(9);
-  s << x;
-  return s.str();
-}
+inline std::string num(double x) { return number_text(x, 9); }
 
 inline std::string point_text(const Vec2& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ")"; }
 

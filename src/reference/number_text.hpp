@@ -2,16 +2,12 @@
 // Number formatting for the reference module's InputError messages (private
 // header): ten significant digits.
 
-#include <sstream>
 #include <string>
+
+#include "silo/common/number_text.hpp"
 
 namespace silo::reference::detail {
 
-inline std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+inline std::string fmt(double v) { return number_text(v, 10); }
 
 }  // namespace silo::reference::detail
