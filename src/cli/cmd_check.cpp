@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "silo/io/ca_config.hpp"
 #include "silo/io/deposit_config.hpp"
 #include "silo/io/references.hpp"
 
@@ -15,6 +16,8 @@ int run_check(const CommonOptions& opts) {
   const auto dep = c.raw.values.lower_bound("deposit.");
   const bool has_deposit = dep != c.raw.values.end() && dep->first.rfind("deposit.", 0) == 0;
   const io::DepositSetup deposit = has_deposit ? io::read_deposit_setup(c) : io::DepositSetup{};
+  // The automaton's keys (all defaulted) too: `silo ca` runs on every config.
+  const io::CaSetup ca = io::read_ca_setup(c);
   std::printf("config %s: valid\n", c.raw.file.c_str());
   std::printf("section        %s, %zu vertices, %s\n", c.shape.c_str(), s.vertices().size(),
               s.is_convex() ? "convex" : "non-convex");
@@ -45,6 +48,9 @@ int run_check(const CommonOptions& opts) {
               ref.gamma.gamma_N_m3, ref.gamma.source.c_str(), ref.janssen.K,
               reference::to_string(c.reference.K_rule), ref.janssen.mu_w,
               reference::janssen_depth_m(ref.janssen));
+  std::printf("ca             %d layers, rule %s, wall %s, %s surface\n", ca.params.layers,
+              ca::to_string(ca.params.rule), ca.lattice.wall == ca::WallMode::grains ? "grains" : "smooth",
+              ca.params.surface == ca::Surface::flat ? "flat" : "heap");
   if (has_deposit)
     std::printf("deposit        %lld grains, r %.4g-%.4g m, %s fill, wall %s, %s\n",
                 static_cast<long long>(deposit.params.grains), deposit.params.min_radius_m(),

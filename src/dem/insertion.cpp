@@ -46,7 +46,8 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
       dt_s_(dt_s) {
   const double v_grain = pi * d_m * d_m * d_m / 6.0;
   rate_ = p.rate_grains_s ? *p.rate_grains_s : *p.mass_rate_kg_s / (rho_kg_m3 * v_grain);
-  centre_ = Vec2(p.fill_x_m.value_or(section.centroid().x()), p.fill_y_m.value_or(section.centroid().y()));
+  const Vec2 c = section.central_point();
+  centre_ = Vec2(p.fill_x_m.value_or(c.x()), p.fill_y_m.value_or(c.y()));
   inlet_r_m_ = 0.5 * p.inlet_diameter_m.value_or(6.0 * d_m);
   double area = section.area_m2();
   if (point_) {

@@ -40,12 +40,14 @@ CaSetup read_ca_setup(const Config& c) {
   if (surface != "flat" && surface != "heap")
     throw InputError(describe(raw, "ca.surface") + ": expected flat or heap");
   s.params.surface = surface == "flat" ? ca::Surface::flat : ca::Surface::heap;
-  s.params.heap_apex = Vec2(read_double(raw, "ca.heap_x", c.silo.section.centroid().x()),
-                            read_double(raw, "ca.heap_y", c.silo.section.centroid().y()));
+  const geometry::SiloSection& sec = c.silo.section;
+  const Vec2 fill_point = sec.central_point();
+  s.params.heap_apex =
+      Vec2(read_double(raw, "ca.heap_x", fill_point.x()), read_double(raw, "ca.heap_y", fill_point.y()));
   if ((has_key(raw, "ca.heap_x") || has_key(raw, "ca.heap_y")) && s.params.surface != ca::Surface::heap)
     throw InputError(describe(raw, has_key(raw, "ca.heap_x") ? "ca.heap_x" : "ca.heap_y") +
                      ": only used with ca.surface = heap");
-  if (!c.silo.section.contains(s.params.heap_apex))
+  if (s.params.surface == ca::Surface::heap && !sec.contains(s.params.heap_apex))
     throw InputError(describe(raw, "ca.heap_x") + ", " + describe(raw, "ca.heap_y") +
                      ": apex outside the section");
   s.params.repose_angle_deg = c.material.repose_angle_deg;

@@ -111,8 +111,9 @@ geometry::SiloGeometry build_geometry(const RawConfig& raw, std::string& shape) 
       throw InputError(describe(raw, "silo.outlet_depth") + ": only for silo.outlet_shape = rectangle");
     g.outlet.depth_m = read_double(raw, "silo.outlet_depth", g.outlet.size_m);
     if (g.outlet.depth_m <= 0.0) throw InputError(describe(raw, "silo.outlet_depth") + ": must be positive");
-    g.outlet.centre = Vec2(read_double(raw, "silo.outlet_x", g.section.centroid().x()),
-                           read_double(raw, "silo.outlet_y", g.section.centroid().y()));
+    const Vec2 centre = g.section.central_point();
+    g.outlet.centre =
+        Vec2(read_double(raw, "silo.outlet_x", centre.x()), read_double(raw, "silo.outlet_y", centre.y()));
   } else {
     throw InputError(describe(raw, "silo.outlet_shape") + ": expected one of: none, circle, rectangle");
   }
@@ -120,7 +121,7 @@ geometry::SiloGeometry build_geometry(const RawConfig& raw, std::string& shape) 
   if (g.hopper_height_m < 0.0) throw InputError(describe(raw, "silo.hopper_height") + ": must be >= 0");
   if (g.has_hopper()) {
     g.hopper_outlet_m = required_positive(raw, "silo.hopper_outlet", "m");
-    if (g.outlet.shape == geometry::OutletShape::none) g.outlet.centre = g.section.centroid();
+    if (g.outlet.shape == geometry::OutletShape::none) g.outlet.centre = g.section.central_point();
   } else if (has_key(raw, "silo.hopper_outlet")) {
     throw InputError(describe(raw, "silo.hopper_outlet") + ": needs silo.hopper_height > 0");
   }

@@ -62,8 +62,9 @@ DepositSetup read_deposit_setup(const Config& c) {
   for (const char* k : {"deposit.fill_x", "deposit.fill_y"})
     if (has_key(raw, k) && p.fill != deposit::Fill::point)
       throw InputError(describe(raw, k) + ": only used with deposit.fill = point");
-  p.fill_point = Vec2(read_double(raw, "deposit.fill_x", section.centroid().x()),
-                      read_double(raw, "deposit.fill_y", section.centroid().y()));
+  const Vec2 centre = section.central_point();
+  p.fill_point =
+      Vec2(read_double(raw, "deposit.fill_x", centre.x()), read_double(raw, "deposit.fill_y", centre.y()));
   if (p.fill == deposit::Fill::point &&
       (!section.contains(p.fill_point) || section.distance_to_wall_m(p.fill_point) < p.max_radius_m()))
     throw InputError(describe(raw, "deposit.fill_x") + ", " + describe(raw, "deposit.fill_y") +

@@ -68,6 +68,9 @@ class SiloSection {
 
   Side classify(const Vec2& p) const;
   bool contains(const Vec2& p) const { return classify(p) != Side::outside; }
+  // The centroid, or the inscribed circle's centre where the centroid lies
+  // outside (an L-shaped section): the default fill point and outlet centre.
+  Vec2 central_point() const { return contains(centroid_) ? centroid_ : inscribed_centre_; }
   // Ties (a point nearest to a vertex) go to the lower edge index.
   WallPoint nearest_wall(const Vec2& p) const;
   double distance_to_wall_m(const Vec2& p) const { return nearest_wall(p).distance_m; }
