@@ -1,5 +1,6 @@
 add_library(silo_ca
   split_rules.cpp
+  cone_split.cpp
   tripod_kernel.cpp
   lattice.cpp
   automaton.cpp

@@ -306,6 +306,11 @@ class Sweep {
   }
 
   SplitResult infeasible(const Vec3& F, const ContactSet& c) {
+    const SplitResult cone = split_cones(F, c);
+    if (cone.ok) {
+      ++counters_.lateral_friction;
+      return cone;
+    }
     SplitResult w = split_wall_reversed(F, c);
     if (w.ok) {
       ++counters_.wall_reversed;

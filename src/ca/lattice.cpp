@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "silo/common/error.hpp"
 
@@ -30,6 +32,50 @@ bool is_material(const geometry::SiloSection& s, const Vec2& p, double clearance
   for (const auto& e : s.edges())
     if ((p - e.a).dot(e.outward_normal) > -clearance) return false;
   return true;
+}
+
+double distance_to_edge(const geometry::Edge& e, const Vec2& q) {
+  const double t = std::clamp((q - e.a).dot(e.tangent), 0.0, e.length_m);
+  return (q - (e.a + t * e.tangent)).norm();
+}
+
+// Edges whose outward normals differ by less than this are one wall: a
+// polygon that approximates a curve (a 24-gon or finer) touches a grain at
+// one point, a real corner (a hexagon's 60 deg) at two.
+const double same_wall_cos = std::cos(15.0 * pi / 180.0);
+
+// The smooth-wall normals of a site: one per wall that took a support away.
+// The edges within d/2 of a missing support's centre, nearest first, are
+// grouped into walls (normals within 15 deg of the group's first); a wall's
+// normal is the mean of its edges' normals, so a site on a symmetry axis of
+// a polygonal circle, equally near two edges, gets the symmetric normal. A
+// site in a corner leans on both walls.
+int smooth_wall_normals(const geometry::SiloSection& s, const Vec2& pos, const Vec2* missing, int n_missing,
+                        double half_d, Vec2* normals) {
+  std::vector<std::pair<double, int>> near;
+  const auto& edges = s.edges();
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+    bool hit = false;
+    for (int m = 0; m < n_missing && !hit; ++m) hit = distance_to_edge(edges[e], missing[m]) < half_d;
+    if (hit) near.emplace_back(distance_to_edge(edges[e], pos), e);
+  }
+  if (near.empty()) near.emplace_back(0.0, s.nearest_wall(pos).edge);
+  std::sort(near.begin(), near.end());
+  Vec2 lead[6], sum[6];
+  int count = 0;
+  for (const auto& [dist, e] : near) {
+    const Vec2 nw = edges[e].outward_normal;
+    int g = 0;
+    while (g < count && nw.dot(lead[g]) <= same_wall_cos) ++g;
+    if (g == count) {
+      if (count == n_missing) continue;  // never more walls than missing supports
+      lead[count] = nw;
+      sum[count++] = Vec2::Zero();
+    }
+    sum[g] += nw;
+  }
+  for (int g = 0; g < count; ++g) normals[g] = sum[g].normalized();
+  return count;
 }
 
 bool is_axis_aligned_rectangle(const geometry::SiloSection& s) {
@@ -126,15 +172,23 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
               b.wall_normal[s] = section.edges()[section.nearest_wall(pos + r[s]).edge].outward_normal;
           }
         } else {
+          Vec2 missing[6];
+          int n_missing = 0;
           for (int s = 0; s < S; ++s) {
-            if (t[s] < 0) continue;
+            if (t[s] < 0) {
+              missing[n_missing++] = pos + r[s];
+              continue;
+            }
             b.target[b.contacts.count] = t[s];
             b.contacts.add(six_normals_[s], opt.mu);
           }
-          const Vec2 nw = section.edges()[section.nearest_wall(pos).edge].outward_normal;
-          b.target[b.contacts.count] = kWall;
-          b.wall_normal[b.contacts.count] = nw;
-          b.contacts.add_wall(Vec3(nw.x(), nw.y(), 0.0), opt.mu_w);
+          Vec2 walls[6];
+          const int n_walls = smooth_wall_normals(section, pos, missing, n_missing, 0.5 * d_, walls);
+          for (int w = 0; w < n_walls; ++w) {
+            b.target[b.contacts.count] = kWall;
+            b.wall_normal[b.contacts.count] = walls[w];
+            b.contacts.add_wall(Vec3(walls[w].x(), walls[w].y(), 0.0), opt.mu_w);
+          }
         }
         ph.boundary.push_back(b);
       }

@@ -256,7 +256,8 @@ SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c) {
       widened = true;
     }
   if (!widened) return SplitResult{};
-  return split_friction(F, two_sided);
+  const SplitResult r = split_friction(F, two_sided);
+  return r.ok ? r : split_cones(F, two_sided);
 }
 
 SplitResult split_relaxed(const Vec3& F, const ContactSet& c, double& factor) {

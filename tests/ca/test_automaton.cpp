@@ -297,3 +297,59 @@ TEST(Automaton, SixSupportStencilBalancesAndIsSymmetric) {
     }
   }
 }
+
+// A smooth wall keeps every friction limit: where the vertical-plane rules
+// cannot carry a wall grain's load, the full Coulomb cones (split_cones) do,
+// and a grain in a corner leans on both walls. Checked on a square, a
+// hexagon (60 deg corners) and a 64-gon circle, 400 layers (deep enough for
+// the wall loads to saturate), every rule: no limit relaxed.
+TEST(Automaton, SmoothWallKeepsEveryFrictionLimit) {
+  for (const auto& section :
+       {geometry::make_square(0.2), geometry::make_hexagon(0.25), geometry::make_circle(0.2, 64)}) {
+    const Lattice lat(section, options(0.005, WallMode::smooth));
+    for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+      CaRunOptions ro;
+      ro.seed = 5;
+      const CaResult r = run_ca(lat, params(rule, 400), ro);
+      EXPECT_EQ(r.counters.relaxed, 0) << to_string(rule) << " " << section.vertices().size() << " vertices";
+      EXPECT_GT(r.counters.lateral_friction, 0) << to_string(rule);
+      EXPECT_LT(std::abs(r.balance_residual()), 1e-12) << to_string(rule);
+    }
+  }
+}
+
+// The smooth wall's contacts are mirror symmetric too (a site on the axis
+// of a polygonal circle gets the mean of its two edges' normals, and the
+// cone split is unique), so the deterministic rules stay symmetric with it.
+// Unlike the rough wall, the smooth wall amplifies the round-off of the
+// mirrored positions: on the circle the asymmetry grows by ~15 % a layer
+// (7e-14 after 8 layers, 1e-10 after 56, measured), until a candidate
+// choice flips (~120 layers). So 60 layers, with the same 1e-9.
+TEST(Automaton, SmoothWallDeterministicRulesAreMirrorSymmetric) {
+  for (const auto& section : {geometry::make_square(0.2), geometry::make_circle(0.2, 64)}) {
+    const Lattice lat(section, options(0.005, WallMode::smooth));
+    for (Rule rule : {Rule::normal, Rule::friction}) {
+      const CaResult r = run_ca(lat, params(rule, 60), CaRunOptions{});
+      EXPECT_LT(mirror_asymmetry(r), 1e-9)
+          << to_string(rule) << " " << section.vertices().size() << " vertices";
+    }
+  }
+}
+
+// A site by a corner whose missing supports lie beyond two walls gets a
+// contact with each; a circle's neighbouring edges (5.6 deg apart) are one
+// wall.
+TEST(Automaton, CornerSitesLeanOnBothWalls) {
+  auto max_walls = [](const Lattice& lat) {
+    int most = 0;
+    for (int p = 0; p < 3; ++p)
+      for (const BoundarySite& b : lat.phase(p).boundary) {
+        int walls = 0;
+        for (int j = 0; j < b.contacts.count; ++j) walls += b.contacts.is_smooth_wall(j);
+        most = std::max(most, walls);
+      }
+    return most;
+  };
+  EXPECT_EQ(max_walls(Lattice(geometry::make_square(0.1), options(0.005, WallMode::smooth))), 2);
+  EXPECT_EQ(max_walls(Lattice(geometry::make_circle(0.1, 64), options(0.005, WallMode::smooth))), 1);
+}

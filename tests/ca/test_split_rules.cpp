@@ -242,10 +242,10 @@ TEST(SplitRules, SmoothWallFrictionIsOneSided) {
   }
 }
 
-// Where the one-sided wall friction admits no split, the full limit
-// |T| <= mu_w N may: the wall then holds the grain down. Such splits are
-// exact and within the wall's friction limit; the scan over loads finds
-// some (the test fails if it finds none or any invalid one).
+// Where the one-sided wall friction admits no split (neither in the vertical
+// plane nor with the full cones), the full limit |T| <= mu_w N may: the wall then holds the grain down. Such
+// splits are exact and within the wall's friction limit; the scan over loads finds some (the test fails if it
+// finds none or any invalid one).
 TEST(SplitRules, ReversedWallFrictionStaysWithinTheLimit) {
   ContactSet c;
   const ContactSet t = tripod(mu30);
@@ -259,7 +259,7 @@ TEST(SplitRules, ReversedWallFrictionStaysWithinTheLimit) {
     for (int b = 1; b < 36; ++b) {
       const double az = a * pi / 36, el = b * pi / 36;  // all directions with F_z < 0 ... > 0
       const Vec3 F(std::sin(el) * std::cos(az), std::sin(el) * std::sin(az), -std::cos(el));
-      const bool one_sided = split_friction(F, c).ok;
+      const bool one_sided = split_friction(F, c).ok || split_cones(F, c).ok;  // the automaton's order
       const SplitResult s = split_wall_reversed(F, c);
       if (one_sided || !s.ok) continue;
       ++reversed;
@@ -327,4 +327,65 @@ TEST(SplitRules, SixContactsAreExactAndAdmissible) {
   double sum = 0;
   for (double v : q) sum += v;
   EXPECT_NEAR(sum, 1.0, 1e-15);
+}
+
+namespace {
+
+// Two supports of the tripod and a smooth wall on the missing third's side:
+// mirror symmetric about x = 0 (support 0 <-> support 1).
+ContactSet two_supports_and_wall(double mu_w) {
+  ContactSet c;
+  const ContactSet t = tripod(mu30);
+  c.add(t.n[0], mu30);
+  c.add(t.n[1], mu30);
+  c.add_wall(Vec3(0, -1, 0), mu_w);
+  return c;
+}
+
+Vec3 mirror_x(const Vec3& v) { return Vec3(-v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+// The full Coulomb cones contain the vertical-plane fans, so split_cones
+// carries every load split_friction does, and more: loads that push the grain
+// along its wall. Every split is exact and inside the true cones (check_split
+// measures |f_t| against mu f_n, and the wall's one-sided vertical part).
+TEST(SplitRules, ConesCarryWhatTheVerticalPlaneCannot) {
+  const ContactSet c = two_supports_and_wall(0.3);
+  int only_cones = 0;
+  for (int a = 0; a < 72; ++a)
+    for (int b = 1; b < 36; ++b) {
+      const double az = a * pi / 36, el = b * pi / 36;
+      const Vec3 F(std::sin(el) * std::cos(az), std::sin(el) * std::sin(az), -std::cos(el));
+      const bool plane = split_friction(F, c).ok;
+      const SplitResult s = split_cones(F, c);
+      if (plane) {
+        EXPECT_TRUE(s.ok) << "az " << a << " el " << b;
+      }
+      if (!s.ok) continue;
+      expect_valid(F, c, s, "cones");
+      only_cones += !plane;
+    }
+  EXPECT_GT(only_cones, 0);
+}
+
+// The least-squares choice is unique, so a mirror image of contacts and load
+// gives the mirror image of the split, to round-off.
+TEST(SplitRules, ConeSplitIsMirrorSymmetric) {
+  const ContactSet c = two_supports_and_wall(0.3);
+  for (const Vec3& F : {Vec3(0.0, 0.4, -1.0), Vec3(0.7, -0.2, -1.0), Vec3(0.9, 0.3, -0.8)}) {
+    const SplitResult s = split_cones(F, c), m = split_cones(mirror_x(F), c);
+    ASSERT_TRUE(s.ok && m.ok) << F.transpose();
+    EXPECT_LT((mirror_x(s.f[0]) - m.f[1]).norm(), tol * F.norm());
+    EXPECT_LT((mirror_x(s.f[1]) - m.f[0]).norm(), tol * F.norm());
+    EXPECT_LT((mirror_x(s.f[2]) - m.f[2]).norm(), tol * F.norm());
+  }
+}
+
+// A load no combination of cones can carry is refused, not approximated: an
+// upward pull, and a load far outside a nearly frictionless tripod.
+TEST(SplitRules, ConesRefuseALoadOutsideEveryCone) {
+  EXPECT_FALSE(split_cones(Vec3(0.1, 0.0, 1.0), tripod(mu30)).ok);
+  EXPECT_FALSE(split_cones(Vec3(3.0, 0.0, -1.0), tripod(0.05)).ok);
+  EXPECT_TRUE(split_cones(Vec3(0.0, 0.0, 0.0), tripod(mu30)).ok);
 }

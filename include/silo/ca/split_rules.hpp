@@ -83,11 +83,25 @@ SplitResult split_normal(const Vec3& F, const ContactSet& c);
 // ok = false if the load lies outside every friction cone combination.
 SplitResult split_friction(const Vec3& F, const ContactSet& c);
 
-// The same friction split with the smooth-wall contacts' one-sided range
+// Where the vertical-plane rules find no split: DESIGN §4's friction limit
+// itself, the full Coulomb cone |f_t| <= mu_j f_n of every contact, friction
+// in any tangential direction (a smooth-wall grain may then also lean along
+// its wall), with the component along t_j still within [tau_lo, tau_hi].
+// Each cone is replaced by its inscribed cone over a regular polygon of
+// cone_edges edges (the lateral limit is at least cos(pi / cone_edges) =
+// 98 % of mu_j), so a split found here satisfies the true limit exactly.
+// Among the splits it takes the one with the least sum of squared edge-ray
+// weights: unique, so it keeps the lattice's symmetries. ok = false if no
+// split exists (an LP feasibility test decides).
+inline constexpr int cone_edges = 16;
+SplitResult split_cones(const Vec3& F, const ContactSet& c);
+
+// The same split with the smooth-wall contacts' one-sided range
 // widened to the full limit, tau in [-mu_w, mu_w]: the wall may also hold
 // the grain down (the grain drags the wall up). Statically admissible, only
 // against the filling history; the automaton uses it where the one-sided
-// range admits no split. ok = false if there is no smooth-wall contact or
+// range admits no split (first with vertical-plane friction, then with the
+// cones of split_cones). ok = false if there is no smooth-wall contact or
 // still no split.
 SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c);
 
