@@ -14,16 +14,16 @@ struct LayerSums {
   std::int64_t sites = 0;
 };
 
-inline Vec3 load_at(const double* buf, std::int32_t cell) {
-  return Vec3(buf[3 * cell], buf[3 * cell + 1], buf[3 * cell + 2]);
-}
-inline void add_to(double* buf, std::int32_t cell, const Vec3& f) {
-  buf[3 * cell] += f.x();
-  buf[3 * cell + 1] += f.y();
-  buf[3 * cell + 2] += f.z();
-}
-inline void clear(double* buf, std::int32_t cell) {
-  buf[3 * cell] = buf[3 * cell + 1] = buf[3 * cell + 2] = 0.0;
+// The sum of v[0..n) in four interleaved partial sums, added at the end: a
+// fixed order (the same bits with any instruction set) that vectorises and
+// is not one chain of dependent additions.
+double sum4(const double* v, std::int32_t n) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  std::int32_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l) s[l] += v[i + l];
+  for (; i < n; ++i) s[0] += v[i];
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
 // One run's mutable state: the two load layers, the RNG and the counters.
@@ -35,9 +35,15 @@ class Sweep {
         opt_(opt),
         rng_(opt.seed),
         kernel_(lat.interior_contacts(), lat.normal_inverse()) {
-    const std::size_t n = 3 * static_cast<std::size_t>(lat.max_cells());
-    cur_.assign(n, 0.0);
-    nxt_.assign(n, 0.0);
+    // x, y, z arrays of stride_ cells each, the stride a multiple of 8 so
+    // that all three are equally aligned
+    stride_ = (static_cast<std::ptrdiff_t>(lat.max_cells()) + 7) / 8 * 8;
+    cur_.assign(3 * static_cast<std::size_t>(stride_), 0.0);
+    nxt_.assign(3 * static_cast<std::size_t>(stride_), 0.0);
+    std::int32_t longest = 0;
+    for (int p = 0; p < 3; ++p)
+      for (const Run& r : lat.phase(p).runs) longest = std::max(longest, r.end - r.begin);
+    for (auto& s : shares_) s.assign(static_cast<std::size_t>(longest) + 1, 0.0);
     if (par.surface == Surface::heap) build_heap();
   }
 
@@ -53,20 +59,23 @@ class Sweep {
   // One layer: observe, split every site's load onto the layer below, swap.
   CaLayerResult layer(int k) {
     const Phase& ph = lat_.phase(k % 3);
-    if (opt_.observer) opt_.observer(k, ph, cur_.data());
+    if (opt_.observer) opt_.observer(k, ph, LayerLoads{cur_.data(), stride_});
     LayerSums sums;
+    next_cells_ = lat_.phase((k + 1) % 3).cells;
+    next_zeroed_ = 0;
     switch (par_.rule) {
       case Rule::normal:
-        sweep_blocks<Rule::normal>(k, ph, sums);
+        sweep_normal(k, ph, sums);
         break;
       case Rule::friction:
       case Rule::qmodel:
         sweep_runs(k, ph, sums);
         break;
       case Rule::random:
-        sweep_blocks<Rule::random>(k, ph, sums);
+        sweep_random(k, ph, sums);
         break;
     }
+    zero_next_through(next_cells_ - 1);  // the cells the sites below take from alone
     sweep_six(k, ph, sums);
     sweep_boundary(k, ph, sums);
     std::swap(cur_, nxt_);
@@ -86,13 +95,34 @@ class Sweep {
     return par_.grain_weight_N;
   }
 
+  // The next layer's cells are zeroed just before their first load, so that
+  // a cell's line comes from memory once, is accumulated into in cache and
+  // written back once; the layer just read is never written (clearing it on
+  // read would write every line back twice as often). Cells are zeroed in
+  // index order up to a watermark: every load so far went below it.
+  void zero_next_through(std::int32_t cell) {
+    const std::int32_t end = std::min(cell + 1, next_cells_);
+    if (end <= next_zeroed_) return;
+    for (int x = 0; x < 3; ++x)
+      std::fill(nxt_.begin() + x * stride_ + next_zeroed_, nxt_.begin() + x * stride_ + end, 0.0);
+    next_zeroed_ = end;
+  }
+
+  Vec3 load_at(const double* buf, std::int32_t cell) const { return LayerLoads{buf, stride_}(cell); }
+  void add_to(double* buf, std::int32_t cell, const Vec3& f) const {
+    buf[cell] += f.x();
+    buf[stride_ + cell] += f.y();
+    buf[2 * stride_ + cell] += f.z();
+  }
+
   // Interior sites, `friction` and `qmodel`: three material supports at
   // constant offsets.
   void sweep_runs(int k, const Phase& ph, LayerSums& sums) {
     const int p = k % 3;
-    double* cur = cur_.data();
+    const double* cur = cur_.data();
     double* nxt = nxt_.data();
     const ContactSet& contacts = lat_.interior_contacts();
+    zero_next_through(next_cells_ - 1);
     for (const Run& run : ph.runs) {
       for (std::int32_t c = run.begin; c < run.end; ++c) {
         Vec3 F;
@@ -106,44 +136,90 @@ class Sweep {
     }
   }
 
-  // Interior sites, `normal` and `random`: a block of sites is gathered
-  // (SoA), split at once by a vectorised kernel (the frictionless shares, or
-  // every site's first random draw), then scattered; a site the kernel
-  // rejects is split alone. Random numbers are drawn in site order, so a run
-  // is reproducible.
-  template <Rule R>
-  void sweep_blocks(int k, const Phase& ph, LayerSums& sums) {
-    static_assert(R == Rule::normal || R == Rule::random);
-    TripodKernel::Block& b = *block_;
+  // Interior sites, `normal`: per run, the frictionless shares of every site
+  // (one vectorised loop, TripodKernel::frictionless_run), then the forces
+  // c_j n_j added to the next layer (two more). Cell t0 - 1 of a site is
+  // cell t0 of the site before, so one pass over the cells t0 - 1 adds both
+  // of their forces. A site with a share that pulls has zero shares there and
+  // is split alone (the rule's fallbacks), its forces added afterwards.
+  void sweep_normal(int k, const Phase& ph, LayerSums& sums) {
+    const double* cur = cur_.data();
+    double* nxt = nxt_.data();
+    const std::int32_t* appear = par_.surface == Surface::heap ? appear_[k % 3].data() : nullptr;
+    const double w_full = par_.grain_weight_N;
+    double n[3][3];  // local: the stores into nxt may not alias it
+    for (int j = 0; j < 3; ++j)
+      for (int x = 0; x < 3; ++x) n[j][x] = lat_.support_normals()[j][x];
+    double* __restrict s0 = shares_[0].data();
+    double* __restrict s1 = shares_[1].data();
+    double* __restrict s2 = shares_[2].data();
     for (const Run& run : ph.runs) {
-      for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
-        const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
-        const int count = gather<R == Rule::random>(k, first, last, b, sums);
-        if constexpr (R == Rule::random)
-          kernel_.first_draws(b, count);
-        else
-          kernel_.frictionless_shares(b, count);
-        for (int i = 0; i < count; ++i)
-          if (b.accepted[i] == 0.0) split_alone<R>(b, i);
-        scatter(run, first, last, b, count);
+      const std::int32_t len = run.end - run.begin;
+      zero_next_through(std::max(run.sup0, run.sup2) + len - 1);
+      const TripodKernel::RunCounts rc = kernel_.frictionless_run(
+          cur + run.begin, cur + stride_ + run.begin, cur + 2 * stride_ + run.begin,
+          appear != nullptr ? appear + run.begin : nullptr, k, w_full, len, s0, s1, s2);
+      s0[0] = 0.0;
+      s1[len] = 0.0;
+      {
+        double* __restrict tx = nxt + run.sup0 - 1;  // cell t0 - 1 of site 0
+        double* __restrict ty = tx + stride_;
+        double* __restrict tz = ty + stride_;
+        for (std::int32_t i = 0; i <= len; ++i) {
+          tx[i] += n[0][0] * s0[i] + n[1][0] * s1[i];
+          ty[i] += n[0][1] * s0[i] + n[1][1] * s1[i];
+          tz[i] += n[0][2] * s0[i] + n[1][2] * s1[i];
+        }
+      }
+      {
+        double* __restrict tx = nxt + run.sup2;
+        double* __restrict ty = tx + stride_;
+        double* __restrict tz = ty + stride_;
+        for (std::int32_t i = 0; i < len; ++i) {
+          tx[i] += n[2][0] * s2[i];
+          ty[i] += n[2][1] * s2[i];
+          tz[i] += n[2][2] * s2[i];
+        }
+      }
+      const double weight = w_full * static_cast<double>(rc.weighted);
+      sums.weight += weight;
+      sums.vertical += weight - sum4(cur + 2 * stride_ + run.begin, len);
+      sums.sites += rc.loaded;
+      for (std::int32_t i = 0; rc.pulling > 0 && i < len; ++i) {
+        const std::int32_t c = run.begin + i;
+        const Vec3 F = load_at(cur, c) - Vec3(0, 0, weight_of(k, k % 3, c));
+        double a[3];
+        if (kernel_.frictionless(F.x(), F.y(), F.z(), a)) continue;
+        const SplitResult r = split(F, lat_.interior_contacts());
+        add_to(nxt, run.sup0 + i, r.f[0]);
+        add_to(nxt, run.sup0 + i - 1, r.f[1]);
+        add_to(nxt, run.sup2 + i, r.f[2]);
       }
     }
   }
 
-  // A block entry the kernel rejected: the remaining random draws, or the
-  // rule's fallbacks, into b.f.
-  template <Rule R>
-  void split_alone(TripodKernel::Block& b, int i) {
-    const Vec3 F(b.fx[i], b.fy[i], b.fz[i]);
-    Vec3 f[3];
-    if constexpr (R == Rule::random) {
-      redraw(F, f);
-    } else {
-      const SplitResult s = split(F, lat_.interior_contacts());
-      for (int m = 0; m < 3; ++m) f[m] = s.f[m];
+  // Interior sites, `random`: a block of sites is gathered (SoA), every
+  // site's first draw made at once by a vectorised kernel, then scattered; a
+  // site whose draw the kernel rejects is redrawn alone. Random numbers are
+  // drawn in site order, so a run is reproducible.
+  void sweep_random(int k, const Phase& ph, LayerSums& sums) {
+    TripodKernel::Block& b = *block_;
+    for (const Run& run : ph.runs) {
+      for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
+        const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
+        const int count = gather(k, first, last, b, sums);
+        const int rejected = kernel_.first_draws(b, count);
+        for (int i = 0; rejected > 0 && i < count; ++i) {
+          if (b.accepted[i] != 0.0) continue;
+          Vec3 f[3];
+          redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), f);
+          for (int m = 0; m < 3; ++m)
+            for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
+        }
+        zero_next_through(std::max(run.sup0, run.sup2) + (last - 1 - run.begin));
+        scatter(run, first, last, b, count);
+      }
     }
-    for (int m = 0; m < 3; ++m)
-      for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
   }
 
   // A block's contact forces onto the next layer. Site c of a run loads
@@ -152,9 +228,8 @@ class Sweep {
   void scatter(const Run& run, std::int32_t first, std::int32_t last, const TripodKernel::Block& b,
                int count) {
     double* nxt = nxt_.data();
-    const auto add = [nxt](std::int32_t cell, int x, double v) {
-      nxt[3 * static_cast<std::ptrdiff_t>(cell) + x] += v;
-    };
+    const std::ptrdiff_t stride = stride_;
+    const auto add = [nxt, stride](std::int32_t cell, int x, double v) { nxt[x * stride + cell] += v; };
     if (count < last - first) {  // sites skipped (above a heap): one by one
       for (int i = 0; i < count; ++i) {
         const std::int32_t t0 = run.sup0 + (b.cell[i] - run.begin), t2 = run.sup2 + (b.cell[i] - run.begin);
@@ -176,33 +251,30 @@ class Sweep {
   }
 
   // The loads of the sites [first, last) of a run into b (SoA), each with
-  // three uniforms if `draw`; clears the cells, skips the empty sites above
-  // a heap and counts the rest. Locals, not members, in the loop: the stores
-  // into b and cur may not alias them.
-  template <bool draw>
+  // three uniforms; skips the empty sites (above a heap, or
+  // unloaded in a weightless lattice) and counts the rest. Locals, not
+  // members, in the loop: the stores into b may not alias them.
   int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums) {
-    double* cur = cur_.data();
+    const double* cur = cur_.data();
     const double w_full = par_.grain_weight_N;
     const std::int32_t* appear = par_.surface == Surface::heap ? appear_[k % 3].data() : nullptr;
+    const bool may_be_empty = appear != nullptr || w_full == 0.0;
+    const std::ptrdiff_t stride = stride_;
     Rng rng = rng_;
     double weight = 0.0, vertical = 0.0;
     int count = 0;
     for (std::int32_t c = first; c < last; ++c) {
       const double w = appear != nullptr && k < appear[c] ? 0.0 : w_full;
-      double* load = cur + 3 * static_cast<std::ptrdiff_t>(c);
-      const double fx = load[0], fy = load[1], fz = load[2] - w;
-      load[0] = load[1] = load[2] = 0.0;
-      if (w == 0.0 && fx == 0.0 && fy == 0.0 && fz == 0.0) continue;
+      const double fx = cur[c], fy = cur[stride + c], fz = cur[2 * stride + c] - w;
+      if (may_be_empty && w == 0.0 && fx == 0.0 && fy == 0.0 && fz == 0.0) continue;
       weight += w;
       vertical -= fz;
       b.cell[count] = c;
       b.fx[count] = fx;
       b.fy[count] = fy;
       b.fz[count] = fz;
-      if constexpr (draw) {
-        const std::uint64_t bits = rng.next();
-        for (int m = 0; m < 3; ++m) b.r[m][count] = unit21(bits, m);
-      }
+      const std::uint64_t bits = rng.next();
+      for (int m = 0; m < 3; ++m) b.r[m][count] = unit21(bits, m);
       ++count;
     }
     rng_ = rng;
@@ -223,13 +295,11 @@ class Sweep {
     for (int j = 0; j < 3; ++j) f[j] = s.f[j];
   }
 
-  // The load a site passes down (received + own weight); clears the cell for
-  // reuse as the next-next layer and counts the site. False for an empty
-  // site above a heap.
-  bool take_load(int k, int p, std::int32_t cell, double* cur, LayerSums& sums, Vec3& F) const {
+  // The load a site passes down (received + own weight); counts the site.
+  // False for an empty site (above a heap, or unloaded and weightless).
+  bool take_load(int k, int p, std::int32_t cell, const double* cur, LayerSums& sums, Vec3& F) const {
     const double w = weight_of(k, p, cell);
     F = load_at(cur, cell) - Vec3(0, 0, w);
-    clear(cur, cell);
     if (w == 0.0 && F.isZero(0.0)) return false;
     sums.weight += w;
     sums.vertical -= F.z();
@@ -240,7 +310,7 @@ class Sweep {
   // Interior sites of the six-support stencil.
   void sweep_six(int k, const Phase& ph, LayerSums& sums) {
     const int p = k % 3;
-    double* cur = cur_.data();
+    const double* cur = cur_.data();
     double* nxt = nxt_.data();
     const ContactSet& contacts = lat_.interior_six_contacts();
     for (const SixSite& six : ph.six) {
@@ -254,7 +324,7 @@ class Sweep {
   // Sites next to a wall (or across the periodic seam): explicit contacts.
   void sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
     const int p = k % 3;
-    double* cur = cur_.data();
+    const double* cur = cur_.data();
     double* nxt = nxt_.data();
     for (const BoundarySite& b : ph.boundary) {
       Vec3 F;
@@ -372,7 +442,10 @@ class Sweep {
   TripodKernel kernel_;
   std::unique_ptr<TripodKernel::Block> block_ = std::make_unique<TripodKernel::Block>();
   CaCounters counters_;
-  std::vector<double> cur_, nxt_;
+  std::vector<double> cur_, nxt_;  // x, y, z arrays, stride_ apart (LayerLoads)
+  std::ptrdiff_t stride_ = 0;
+  std::array<std::vector<double>, 3> shares_;      // sweep_normal's shares of one run
+  std::int32_t next_cells_ = 0, next_zeroed_ = 0;  // cells of the next layer, and how many are zeroed
   std::array<std::vector<std::int32_t>, 3> appear_;
 };
 

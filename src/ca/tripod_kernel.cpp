@@ -1,6 +1,8 @@
 #include "silo/ca/tripod_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace silo::ca {
@@ -26,9 +28,11 @@ namespace {
 // The block loop, cloned per instruction set and chosen at load time. The
 // module is compiled with -ffp-contract=off: no clone fuses a multiply and an
 // add, so every clone and the scalar loop round alike.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void first_draws_block(
-    const TripodKernel& kernel, TripodKernel::Block& b, int n) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(const TripodKernel& kernel,
+                                                                                   TripodKernel::Block& b,
+                                                                                   int n) {
   const TripodKernel k = kernel;  // a local copy: no aliasing with the stores into b
+  std::int64_t rejected = 0;      // an integer sum: it vectorises
   for (int i = 0; i < n; ++i) {
     const double fx = b.fx[i], fy = b.fy[i], fz = b.fz[i];
     const TripodKernel::Relabel rl = k.shares(fx, fy, fz);
@@ -41,32 +45,57 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void first_draws_bl
       for (int x = 0; x < 3; ++x) b.f[m][x][i] = k.force(m, x, am, tm);
     }
     b.accepted[i] = ok ? 1.0 : 0.0;
+    rejected += ok ? 0 : 1;
   }
+  return static_cast<int>(rejected);
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) void frictionless_block(
-    const TripodKernel& kernel, TripodKernel::Block& b, int n) {
-  // local copies: no aliasing with the stores into b
-  const Eigen::Matrix3d N = kernel.n_inverse();
-  const Vec3 normal[3] = {kernel.normal(0), kernel.normal(1), kernel.normal(2)};
+// Inlined into each clone of frictionless_run_block, so it is compiled per
+// instruction set. Mode: dense (every site weighs w_full > 0, so every site
+// is loaded), heap (a site weighs from its layer on), weightless (w = 0).
+enum class RunMode { dense, heap, weightless };
+template <RunMode mode>
+[[gnu::always_inline]] inline TripodKernel::RunCounts frictionless_loop(
+    const TripodKernel& kernel, const double* x, const double* y, const double* z, const std::int32_t* appear,
+    int layer, double w_full, int n, double* __restrict s0, double* __restrict s1, double* __restrict s2) {
+  const TripodKernel k = kernel;                       // a local copy: no aliasing with the stores
+  std::int64_t pulling = 0, loaded = 0, weighted = 0;  // integer sums: they vectorise
   for (int i = 0; i < n; ++i) {
-    const double fx = b.fx[i], fy = b.fy[i], fz = b.fz[i];
-    const double a0 = N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz;
-    const double a1 = N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz;
-    const double a2 = N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz;
-    const double tol = -negative_tolerance * std::sqrt(fx * fx + fy * fy + fz * fz);
-    for (int x = 0; x < 3; ++x) {
-      b.f[0][x][i] = a0 * normal[0][x];
-      b.f[1][x][i] = a1 * normal[1][x];
-      b.f[2][x][i] = a2 * normal[2][x];
+    const double w =
+        mode == RunMode::weightless || (mode == RunMode::heap && layer < appear[i]) ? 0.0 : w_full;
+    const double fx = x[i], fy = y[i], fz = z[i] - w;
+    double a[3];
+    const bool ok = k.frictionless(fx, fy, fz, a);
+    s0[i + 1] = ok ? a[0] : 0.0;
+    s1[i] = ok ? a[1] : 0.0;
+    s2[i] = ok ? a[2] : 0.0;
+    pulling += ok ? 0 : 1;
+    if constexpr (mode != RunMode::dense) {
+      loaded += (w != 0.0) | (fx != 0.0) | (fy != 0.0) | (fz != 0.0) ? 1 : 0;
+      weighted += w != 0.0 ? 1 : 0;
     }
-    b.accepted[i] = (a0 >= tol) & (a1 >= tol) & (a2 >= tol) ? 1.0 : 0.0;
   }
+  if constexpr (mode == RunMode::dense) loaded = weighted = n;
+  return {pulling, loaded, weighted};
+}
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) TripodKernel::RunCounts frictionless_run_block(
+    const TripodKernel& k, const double* x, const double* y, const double* z, const std::int32_t* appear,
+    int layer, double w_full, int n, double* s0, double* s1, double* s2) {
+  if (appear != nullptr)
+    return frictionless_loop<RunMode::heap>(k, x, y, z, appear, layer, w_full, n, s0, s1, s2);
+  if (w_full == 0.0)
+    return frictionless_loop<RunMode::weightless>(k, x, y, z, appear, layer, w_full, n, s0, s1, s2);
+  return frictionless_loop<RunMode::dense>(k, x, y, z, appear, layer, w_full, n, s0, s1, s2);
 }
 
 }  // namespace
 
-void TripodKernel::first_draws(Block& b, int n) const { first_draws_block(*this, b, n); }
-void TripodKernel::frictionless_shares(Block& b, int n) const { frictionless_block(*this, b, n); }
+int TripodKernel::first_draws(Block& b, int n) const { return first_draws_block(*this, b, n); }
+TripodKernel::RunCounts TripodKernel::frictionless_run(const double* x, const double* y, const double* z,
+                                                       const std::int32_t* appear, int layer, double w_full,
+                                                       int n, double* s0, double* s1, double* s2) const {
+  return frictionless_run_block(*this, x, y, z, appear, layer, w_full, n, s0, s1, s2);
+}
 
 }  // namespace silo::ca

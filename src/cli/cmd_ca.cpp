@@ -120,7 +120,7 @@ int run_ca(const CommonOptions& opts) {
   bool printed = false;
   const int layers = p.setup.params.layers;
   if (!opts.quiet)
-    ro.observer = [&](int k, const ca::Phase&, const double*) {
+    ro.observer = [&](int k, const ca::Phase&, const ca::LayerLoads&) {
       if (k % 64 != 0 || seconds_since(last) < 1.0) return;  // a line a second, once past the first
       last = Clock::now();
       const double el = seconds_since(t_run);

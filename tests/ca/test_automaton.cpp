@@ -138,11 +138,11 @@ TEST(Automaton, NormalRulePointLoadMakesThreeStraightRays) {
   ro.top_loads = {{centre, Vec3(0, 0, -1.0)}};
   int checked = 0;
   const Vec2 origin = top.position[centre];
-  ro.observer = [&](int k, const Phase& ph, const double* loads) {
+  ro.observer = [&](int k, const Phase& ph, const LayerLoads& loads) {
     if (k == 0) return;
     int loaded = 0;
     for (std::int32_t c = 0; c < ph.cells; ++c) {
-      const Vec3 f(loads[3 * c], loads[3 * c + 1], loads[3 * c + 2]);
+      const Vec3 f = loads(c);
       if (f.norm() < 1e-12) continue;
       ++loaded;
       // on a ray: the load is along one support normal and the site lies k steps along it
@@ -160,6 +160,42 @@ TEST(Automaton, NormalRulePointLoadMakesThreeStraightRays) {
   const CaResult r = run_ca(lat, p, ro);
   EXPECT_EQ(checked, 39);
   EXPECT_NEAR(r.floor_N, 1.0, 1e-14);
+}
+
+// A load tilted beyond the tripod's frictionless cone (toward the gap
+// between two supports, by atan 0.5 = 26.6 deg: within the friction cones) makes an
+// interior site's shares pull: the normal rule's sweep must split that site
+// alone (its friction fallback) and still pass every newton down, to
+// round-off. Both forms of the sweep are covered: weightless (only the
+// point load; 4 layers, before the spread load reaches a wall) and with
+// weight (12 layers, walls included in the balance).
+TEST(Automaton, NormalRuleSplitsAPullingInteriorSiteAlone) {
+  const Lattice lat(geometry::make_rectangle(0.4, 0.4), options(0.01));
+  const Phase& top = lat.phase(0);
+  std::int32_t centre = 0;
+  for (std::int32_t c = 0; c < top.cells; ++c)
+    if (top.position[c].norm() < top.position[centre].norm() && top.material[c]) centre = c;
+  const Vec3 gap = lat.support_normals()[0] + lat.support_normals()[1];
+  const Vec2 h = Vec2(gap.x(), gap.y()).normalized();
+  for (const double weight : {0.0, 1.0}) {
+    const double tilt = 0.5 * (1.0 + weight);  // horizontal / vertical of the top site's load: 0.5
+    const Vec3 point(tilt * h.x(), tilt * h.y(), -1.0);
+    CaParams p = params(Rule::normal, weight == 0.0 ? 4 : 12);
+    p.grain_weight_N = weight;
+    CaRunOptions ro;
+    ro.top_loads = {{centre, point}};
+    const CaResult r = run_ca(lat, p, ro);
+    EXPECT_GT(r.counters.friction_fallbacks, 0) << "weight " << weight;
+    EXPECT_EQ(r.counters.relaxed, 0) << "weight " << weight;
+    const double applied = r.weight_N + 1.0;
+    EXPECT_NEAR(r.floor_N + r.wall_vertical_N, applied, 1e-12 * applied) << "weight " << weight;
+    if (weight == 0.0) {
+      EXPECT_EQ(r.wall_vertical_N, 0.0);
+      Vec3 sum = Vec3::Zero();
+      for (const auto& f : r.floor) sum += f.force_N;
+      EXPECT_LT((sum - point).norm(), 1e-14);
+    }
+  }
 }
 
 // Saturation with walls, and a saturation depth proportional to A/U (the
@@ -228,11 +264,11 @@ TEST(Automaton, QmodelPeriodicApproachesGammaLaw) {
   int var_n = 0;
   CaRunOptions ro;
   ro.seed = 5;
-  ro.observer = [&](int k, const Phase& ph, const double* loads) {
+  ro.observer = [&](int k, const Phase& ph, const LayerLoads& loads) {
     if (k == 0) return;
     double sum = 0.0, sum2 = 0.0;
     for (std::int32_t c = 0; c < ph.cells; ++c) {
-      const double w = -loads[3 * c + 2];
+      const double w = -loads(c).z();
       sum += w;
       sum2 += w * w;
     }

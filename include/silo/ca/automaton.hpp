@@ -10,6 +10,7 @@
 // memory ("after transmission of forces to the next layer, the upper layer is
 // forgotten").
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -68,10 +69,21 @@ struct CaResult {
   double balance_residual() const;
 };
 
+// One layer's loads (the force each cell receives from above, N), stored as
+// three arrays: x of every cell, then y, then z, `stride` apart (so that the
+// sweeps' loops over consecutive cells vectorise).
+struct LayerLoads {
+  const double* data = nullptr;
+  std::ptrdiff_t stride = 0;
+  Vec3 operator()(std::int32_t cell) const {
+    return Vec3(data[cell], data[stride + cell], data[2 * stride + cell]);
+  }
+};
+
 // Called once per layer after its loads are complete and before they are
-// split: (layer index, phase, loads as x,y,z triples per cell). For tests
-// and diagnostics; costs nothing when empty.
-using LayerObserver = std::function<void(int layer, const Phase& phase, const double* loads)>;
+// split: (layer index, phase, loads). For tests and diagnostics; costs
+// nothing when empty.
+using LayerObserver = std::function<void(int layer, const Phase& phase, const LayerLoads& loads)>;
 
 struct CaRunOptions {
   std::uint64_t seed = 0;

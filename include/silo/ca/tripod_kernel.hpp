@@ -22,6 +22,8 @@
 // rare rejected draw. Both use the same inline draw, with no FMA contraction,
 // so the numbers do not depend on the instruction set.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "silo/ca/random_split.hpp"
@@ -47,13 +49,36 @@ class TripodKernel {
   };
 
   // One draw for each of the first n loads of b (r: three uniforms in [0, 1)
-  // per load); accepted[i] = 1 with f filled if it is admissible.
-  void first_draws(Block& b, int n) const;
+  // per load); accepted[i] = 1 with f filled if it is admissible. Returns
+  // the number of entries not accepted.
+  int first_draws(Block& b, int n) const;
 
-  // The frictionless split c = N^-1 F of each of the first n loads of b, as
-  // contact forces into f; accepted[i] = 1 if no share pulls (beyond
-  // round-off, as split_normal).
-  void frictionless_shares(Block& b, int n) const;
+  // The frictionless split c = N^-1 F of a run of n consecutive sites, for
+  // the `normal` rule's sweep: site i's load is F = (x[i], y[i], z[i] - w)
+  // with w = 0 if appear != nullptr and layer < appear[i], else w_full. Its
+  // shares go to s0[i + 1], s1[i], s2[i] (so that s0[i] and s1[i] are the
+  // two forces that meet in one cell); a site whose shares pull
+  // (frictionless() false) gets zero shares, to be split alone.
+  struct RunCounts {
+    std::int64_t pulling = 0;   // sites whose shares pull
+    std::int64_t loaded = 0;    // sites with a load or a weight
+    std::int64_t weighted = 0;  // sites with w = w_full
+  };
+  RunCounts frictionless_run(const double* x, const double* y, const double* z, const std::int32_t* appear,
+                             int layer, double w_full, int n, double* s0, double* s1, double* s2) const;
+
+  // The frictionless shares a = N^-1 F; true if none pulls: a_j >= -tol
+  // max_x |F_x| (tol = negative_tolerance), which implies split_normal's
+  // a_j >= -tol |F| and costs fewer multiplications; a load between the two
+  // is left to split_normal.
+  [[gnu::always_inline]] bool frictionless(double fx, double fy, double fz, double* a) const {
+    const auto& N = n_inverse_;
+    a[0] = N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz;
+    a[1] = N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz;
+    a[2] = N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz;
+    const double lim = -negative_tolerance * std::max(std::max(std::abs(fx), std::abs(fy)), std::abs(fz));
+    return (a[0] >= lim) & (a[1] >= lim) & (a[2] >= lim);
+  }
 
   // The contact force of contact m from its magnitude and mobilised friction.
   [[gnu::always_inline]] double force(int m, int x, double a, double tau) const {
