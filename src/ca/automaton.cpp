@@ -128,7 +128,9 @@ class Sweep {
         Vec3 F;
         if (!take_load(k, p, c, cur, sums, F)) continue;
         const std::int32_t t0 = run.sup0 + (c - run.begin), t2 = run.sup2 + (c - run.begin);
-        const SplitResult s = split(F, contacts);
+        SiteRing ring{p, c, {}};
+        const SplitResult s = split(F, contacts, &ring);
+        add_ring(ring, s, 3);
         add_to(nxt, t0, s.f[0]);
         add_to(nxt, t0 - 1, s.f[1]);
         add_to(nxt, t2, s.f[2]);
@@ -190,7 +192,9 @@ class Sweep {
         const Vec3 F = load_at(cur, c) - Vec3(0, 0, weight_of(k, k % 3, c));
         double a[3];
         if (kernel_.frictionless(F.x(), F.y(), F.z(), a)) continue;
-        const SplitResult r = split(F, lat_.interior_contacts());
+        SiteRing ring{k % 3, c, {}};
+        const SplitResult r = split(F, lat_.interior_contacts(), &ring);
+        add_ring(ring, r, 3);
         add_to(nxt, run.sup0 + i, r.f[0]);
         add_to(nxt, run.sup0 + i - 1, r.f[1]);
         add_to(nxt, run.sup2 + i, r.f[2]);
@@ -212,7 +216,7 @@ class Sweep {
         for (int i = 0; rejected > 0 && i < count; ++i) {
           if (b.accepted[i] != 0.0) continue;
           Vec3 f[3];
-          redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), f);
+          redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), k % 3, b.cell[i], f);
           for (int m = 0; m < 3; ++m)
             for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
         }
@@ -286,12 +290,14 @@ class Sweep {
 
   // An interior site whose first draw was rejected: the remaining draws,
   // then the deterministic friction split, then the relaxed one.
-  void redraw(const Vec3& F, Vec3* f) {
+  void redraw(const Vec3& F, int p, std::int32_t cell, Vec3* f) {
     if (kernel_.random(F, rng_, par_.random_max_tries - 1, f)) return;
     ++counters_.random_fallbacks;
     const ContactSet& contacts = lat_.interior_contacts();
     SplitResult s = split_friction(F, contacts);
-    if (!s.ok) s = infeasible(F, contacts);
+    SiteRing ring{p, cell, {}};
+    if (!s.ok) s = infeasible(F, contacts, &ring);
+    add_ring(ring, s, 3);
     for (int j = 0; j < 3; ++j) f[j] = s.f[j];
   }
 
@@ -316,7 +322,7 @@ class Sweep {
     for (const SixSite& six : ph.six) {
       Vec3 F;
       if (!take_load(k, p, six.cell, cur, sums, F)) continue;
-      const SplitResult s = split(F, contacts);
+      const SplitResult s = split(F, contacts, nullptr);  // the ring is in the stencil
       for (int j = 0; j < 6; ++j) add_to(nxt, six.target[j], s.f[j]);
     }
   }
@@ -329,7 +335,9 @@ class Sweep {
     for (const BoundarySite& b : ph.boundary) {
       Vec3 F;
       if (!take_load(k, p, b.cell, cur, sums, F)) continue;
-      const SplitResult s = split(F, b.contacts);
+      SiteRing ring{p, b.cell, {}};
+      const SplitResult s = split(F, b.contacts, &ring);
+      add_ring(ring, s, b.contacts.count);
       for (int j = 0; j < b.contacts.count; ++j) {
         if (b.target[j] >= 0) {
           add_to(nxt, b.target[j], s.f[j]);
@@ -341,7 +349,27 @@ class Sweep {
     }
   }
 
-  SplitResult split(const Vec3& F, const ContactSet& c) {
+  // A site, and where infeasible() put the far corners of its ring (count
+  // 0: not used).
+  struct SiteRing {
+    int p;
+    std::int32_t cell;
+    Ring ring;
+  };
+
+  // The ring's forces (after a split's first `own` forces) onto the next
+  // layer. A ring cell may lie past the zeroed cells (the row beyond the
+  // supports'): zeroed first.
+  void add_ring(const SiteRing& site, const SplitResult& s, int own) {
+    for (int r = 0; r < site.ring.count; ++r) {
+      zero_next_through(site.ring.target[r]);
+      add_to(nxt_.data(), site.ring.target[r], s.f[own + r]);
+    }
+  }
+
+  // The rule's split of F over c, with infeasible()'s fallbacks (`site`: the
+  // site, for its ring).
+  SplitResult split(const Vec3& F, const ContactSet& c, SiteRing* site) {
     SplitResult r;
     switch (par_.rule) {
       case Rule::normal:
@@ -372,10 +400,15 @@ class Sweep {
       }
     }
     if (r.ok) return r;
-    return infeasible(F, c);
+    return infeasible(F, c, site);
   }
 
-  SplitResult infeasible(const Vec3& F, const ContactSet& c) {
+  // Where the rule finds no split, in turn: the full Coulomb cones; the wall
+  // friction both ways; the cones with the site's ring of base grains added,
+  // frictionless there first (so that the ring's forces tilt least), then
+  // with friction (site->ring is then set: the split's forces after c's are
+  // the ring's); each within every friction limit. Only then a relaxed limit.
+  SplitResult infeasible(const Vec3& F, const ContactSet& c, SiteRing* site) {
     const SplitResult cone = split_cones(F, c);
     if (cone.ok) {
       ++counters_.lateral_friction;
@@ -385,6 +418,23 @@ class Sweep {
     if (w.ok) {
       ++counters_.wall_reversed;
       return w;
+    }
+    const Ring ring = site != nullptr ? lat_.ring_of(site->p, site->cell) : Ring{};
+    if (ring.count > 0 && c.count + ring.count <= max_contacts) {
+      ContactSet with_ring = c;
+      for (int r = 0; r < ring.count; ++r) with_ring.add(lat_.six_normals()[ring.stencil[r]], 0.0);
+      SplitResult on = split_cones(F, with_ring);
+      if (!on.ok) {
+        with_ring = c;
+        for (int r = 0; r < ring.count; ++r)
+          with_ring.add(lat_.six_normals()[ring.stencil[r]], lat_.interior_contacts().mu[0]);
+        on = split_cones(F, with_ring);
+      }
+      if (on.ok) {
+        ++counters_.ring_supports;
+        site->ring = ring;
+        return on;
+      }
     }
     double factor = 0.0;
     SplitResult r = split_relaxed(F, c, factor);

@@ -181,6 +181,7 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
       out.counters.relaxed += c.relaxed;
       out.counters.lateral_friction += c.lateral_friction;
       out.counters.wall_reversed += c.wall_reversed;
+      out.counters.ring_supports += c.ring_supports;
       out.counters.max_relax_factor = std::max(out.counters.max_relax_factor, c.max_relax_factor);
       out.max_balance_residual = std::max(out.max_balance_residual, slot_balance[b]);
     }

@@ -285,6 +285,24 @@ std::int32_t Lattice::cell_of(int p, std::int32_t i, std::int32_t j) const {
   return phase_[p].material[cell] ? cell : -1;
 }
 
+Ring Lattice::ring_of(int p, std::int32_t cell) const {
+  Ring ring;
+  if (supports_ == 6) return ring;
+  const Rows& rw = rows_[p];
+  const auto row = static_cast<std::size_t>(std::upper_bound(rw.offset.begin(), rw.offset.end(), cell) -
+                                            rw.offset.begin() - 1);
+  const std::int32_t shift = p == 2 ? 1 : 0;
+  const std::int32_t i = rw.lo[row] + (cell - rw.offset[row]) + shift;
+  const std::int32_t j = rw.j_min + static_cast<std::int32_t>(row) + shift;
+  for (int s = 3; s < 6; ++s) {
+    const std::int32_t t = cell_of((p + 1) % 3, i + di[s], j + dj[s]);
+    if (t < 0) continue;
+    ring.stencil[ring.count] = s;
+    ring.target[ring.count++] = t;
+  }
+  return ring;
+}
+
 std::int32_t Lattice::max_cells() const {
   return std::max({phase_[0].cells, phase_[1].cells, phase_[2].cells});
 }

@@ -80,10 +80,15 @@ nlohmann::json common_summary(const char* command, const Prepared& p) {
 }
 
 nlohmann::json counters_json(const ca::CaCounters& c) {
-  return {{"site_updates", c.site_updates},         {"friction_fallbacks", c.friction_fallbacks},
-          {"random_fallbacks", c.random_fallbacks}, {"lateral_friction_sites", c.lateral_friction},
-          {"wall_reversed_sites", c.wall_reversed}, {"relaxed_sites", c.relaxed},
-          {"max_relax_factor", c.max_relax_factor}, {"infeasible_sites", c.infeasible}};
+  return {{"site_updates", c.site_updates},
+          {"friction_fallbacks", c.friction_fallbacks},
+          {"random_fallbacks", c.random_fallbacks},
+          {"lateral_friction_sites", c.lateral_friction},
+          {"wall_reversed_sites", c.wall_reversed},
+          {"ring_support_sites", c.ring_supports},
+          {"relaxed_sites", c.relaxed},
+          {"max_relax_factor", c.max_relax_factor},
+          {"infeasible_sites", c.infeasible}};
 }
 
 void maybe_plot(const Prepared& p, const CommonOptions& opts, const std::string& stem) {

@@ -68,6 +68,17 @@ struct SixSite {
   std::array<std::int32_t, 6> target{};
 };
 
+// The far corners of a site's ring of six base grains around its hollow
+// (the six-support stencil's other three supports, DESIGN §4) that are
+// material sites of the next phase: a site's last resort where no split over
+// its own contacts keeps every friction limit. stencil[r] indexes
+// Lattice::six_normals().
+struct Ring {
+  int count = 0;
+  std::array<int, 3> stencil{};
+  std::array<std::int32_t, 3> target{};
+};
+
 struct Phase {
   std::int32_t cells = 0;
   std::vector<Vec2> position;          // plan position of each cell, m
@@ -93,6 +104,12 @@ class Lattice {
   const Eigen::Matrix3d& normal_inverse() const { return n_inverse_; }
   const ContactSet& interior_contacts() const { return interior_; }
   const ContactSet& interior_six_contacts() const { return interior_six_; }
+  // The six-support stencil's normals: the tripod's, then the ring's far corners.
+  const std::array<Vec3, 6>& six_normals() const { return six_normals_; }
+  // The ring of material cell `cell` of phase p (empty with six supports,
+  // where the ring is the stencil). A row search: for the rare site that
+  // needs it, not for the sweep.
+  Ring ring_of(int p, std::int32_t cell) const;
   int supports() const { return supports_; }
   // Area and perimeter the pressures are taken over: the section's, or the
   // periodic cell's area (perimeter 0) in periodic mode.
