@@ -187,11 +187,13 @@ class Sweep {
       sums.weight += weight;
       sums.vertical += weight - sum4(cur + 2 * stride_ + run.begin, len);
       sums.sites += rc.loaded;
+      // A pulling site is a loaded one whose shares were all set to zero (N
+      // is invertible: no other loaded site has three zero shares).
       for (std::int32_t i = 0; rc.pulling > 0 && i < len; ++i) {
+        if (s0[i + 1] != 0.0 || s1[i] != 0.0 || s2[i] != 0.0) continue;
         const std::int32_t c = run.begin + i;
         const Vec3 F = load_at(cur, c) - Vec3(0, 0, weight_of(k, k % 3, c));
-        double a[3];
-        if (kernel_.frictionless(F.x(), F.y(), F.z(), a)) continue;
+        if (F.isZero(0.0)) continue;
         SiteRing ring{k % 3, c, {}};
         const SplitResult r = split(F, lat_.interior_contacts(), &ring);
         add_ring(ring, r, 3);
