@@ -61,6 +61,13 @@ nlohmann::json fit_json(const LayerProfile& prof, const Prepared& p) {
   return j;
 }
 
+// EN 1991-4's h_c is the fill's height above the floor, to its equivalent
+// surface (as in silo dem and silo deposit): the depth of the bottom layer,
+// which ca.layers may put below or above the wall's top.
+void set_fill_height(Prepared& p, const LayerProfile& prof) {
+  if (!prof.rows.empty()) io::set_fill_height(p.ref, prof.rows.back().z_m);
+}
+
 nlohmann::json common_summary(const char* command, const Prepared& p) {
   nlohmann::json s = summary_header(command, p.config, p.ref);
   s["references"]["packing_fraction"] = p.packing;
@@ -136,6 +143,7 @@ int run_ca(const CommonOptions& opts) {
   if (printed) std::fprintf(stderr, "\n");
   const double run_s = seconds_since(t_run);
   LayerProfile prof = ca::ca_profile(p.lattice, r);
+  set_fill_height(p, prof);
   io::add_reference_columns(prof, p.ref);
   io::write_stream_atomic(opts.out_dir / "ca_layers.csv",
                           [&](std::ostream& o) { io::write_profile_csv(o, prof); });
@@ -202,6 +210,7 @@ int run_ensemble(const CommonOptions& opts) {
   if (printed) std::fprintf(stderr, "\n");
   const double run_s = seconds_since(t_run);
   LayerProfile prof = r.profile;
+  set_fill_height(p, prof);
   io::add_reference_columns(prof, p.ref);
   io::write_stream_atomic(opts.out_dir / "ensemble_layers.csv",
                           [&](std::ostream& o) { io::write_profile_csv(o, prof); });

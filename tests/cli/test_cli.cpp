@@ -131,19 +131,16 @@ TEST(Cli, BadCaInputsExitTwoNamingTheCulprit) {
   check_bad_inputs("ensemble", ens);
 }
 
+// A 0.1 m square bin of wheat, 0.3 m high, 5 mm grains; `ca` the [ca] and
+// later sections.
+std::string small_square(const std::string& ca) {
+  return "[silo]\nshape = square\nside = 0.1\nheight = 0.3\n[material]\nname = wheat\n"
+         "grain_diameter = 0.005\n[ca]\n" +
+         ca;
+}
+
 TEST(Cli, CaAndEnsembleRunAndBalance) {
-  const auto cfg = write_config("ca_small.ini", R"([silo]
-shape = square
-side = 0.1
-height = 0.3
-[material]
-name = wheat
-grain_diameter = 0.005
-[ca]
-rule = random
-[ensemble]
-runs = 6
-)");
+  const auto cfg = write_config("ca_small.ini", small_square("rule = random\n[ensemble]\nruns = 6\n"));
   const auto out = scratch_dir("ca_out");
   const auto r = run_silo("ca --config " + cfg.string() + " --out " + out.string() + " --seed 4", "ca");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -159,6 +156,19 @@ runs = 6
   // same bytes whatever the thread count
   EXPECT_EQ(slurp_file(out / "t1" / "ensemble_layers.csv"), slurp_file(out / "t2" / "ensemble_layers.csv"));
   EXPECT_NE(slurp_file(out / "t1" / "ensemble_layers.csv").find("p_h_q95_Pa"), std::string::npos);
+}
+
+// EN 1991-4's h_c follows the fill, not the wall: 30 layers of 5 mm grains
+// (h = 4.082 mm) in a 0.3 m high square fill 0.1225 m: h_c/d_c = 1.22, an
+// intermediate bin, where the full wall would make it slender (3.0).
+TEST(Cli, CaTakesEnHcFromTheFill) {
+  const auto cfg = write_config("ca_part.ini", small_square("layers = 30\n"));
+  const auto out = scratch_dir("ca_part_out");
+  const auto r = run_silo("ca --config " + cfg.string() + " --out " + out.string() + " --quiet", "ca");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = slurp_file(out / "ca_summary.json");
+  EXPECT_NE(json.find("\"h_c_m\": 0.12247"), std::string::npos) << json.substr(0, 600);
+  EXPECT_NE(json.find("\"slenderness\": \"intermediate\""), std::string::npos);
 }
 
 TEST(Cli, UnknownCommandExitsTwo) {
