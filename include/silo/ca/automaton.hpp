@@ -52,10 +52,10 @@ struct CaCounters {
   std::int64_t random_fallbacks = 0;    // `random` draws exhausted -> `friction`
   std::int64_t lateral_friction = 0;    // no vertical-plane split: full Coulomb cones used (split_cones)
   std::int64_t wall_reversed = 0;       // smooth-wall grain held down by the wall (|T| <= mu_w N still holds)
-  std::int64_t ring_supports = 0;  // grain settled onto its ring of base grains (Lattice::ring_of)
-  std::int64_t relaxed = 0;        // no split within the friction limits: limits scaled (split_relaxed)
-  double max_relax_factor = 0.0;   // the largest scale used
-  std::int64_t infeasible = 0;     // not even relaxed: frictionless split with tension used
+  std::int64_t ring_supports = 0;       // grain settled onto its ring of base grains (Lattice::ring_of)
+  std::int64_t relaxed = 0;             // no split within the friction limits: limits scaled (split_relaxed)
+  double max_relax_factor = 0.0;        // the largest scale used
+  std::int64_t infeasible = 0;          // not even relaxed: frictionless split with tension used
 };
 
 struct CaResult {
