@@ -34,10 +34,7 @@ bool is_material(const geometry::SiloSection& s, const Vec2& p, double clearance
   return true;
 }
 
-double distance_to_edge(const geometry::Edge& e, const Vec2& q) {
-  const double t = std::clamp((q - e.a).dot(e.tangent), 0.0, e.length_m);
-  return (q - (e.a + t * e.tangent)).norm();
-}
+double distance_to_edge(const geometry::Edge& e, const Vec2& q) { return (q - e.nearest_point(q)).norm(); }
 
 // Edges whose outward normals differ by less than this are one wall: a
 // polygon that approximates a curve (a 24-gon or finer) touches a grain at

@@ -117,8 +117,7 @@ void check_vertices(std::vector<Vec2>& v, const std::string& what) {
 
 // Distance from p to segment e, and the nearest point on it.
 std::pair<double, Vec2> segment_distance(const Edge& e, const Vec2& p) {
-  const double t = std::clamp((p - e.a).dot(e.tangent), 0.0, e.length_m);
-  const Vec2 q = e.a + t * e.tangent;
+  const Vec2 q = e.nearest_point(p);
   return {(p - q).norm(), q};
 }
 

@@ -17,6 +17,7 @@
 // otherwise CGAL's exact bounded_side() decides inside / outside. `contains()`
 // counts on-wall points as inside (closed set).
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -34,6 +35,10 @@ struct Edge {
   Vec2 tangent;         // unit vector a -> b
   Vec2 outward_normal;  // unit, pointing out of the section (right of a->b for CCW)
   double length_m = 0.0;
+  // The point of the segment nearest to p.
+  Vec2 nearest_point(const Vec2& p) const {
+    return a + std::clamp((p - a).dot(tangent), 0.0, length_m) * tangent;
+  }
 };
 
 struct WallPoint {
