@@ -423,15 +423,13 @@ class Sweep {
     }
     const Ring ring = site != nullptr ? lat_.ring_of(site->p, site->cell) : Ring{};
     if (ring.count > 0 && c.count + ring.count <= max_contacts) {
-      ContactSet with_ring = c;
-      for (int r = 0; r < ring.count; ++r) with_ring.add(lat_.six_normals()[ring.stencil[r]], 0.0);
-      SplitResult on = split_cones(F, with_ring);
-      if (!on.ok) {
-        with_ring = c;
-        for (int r = 0; r < ring.count; ++r)
-          with_ring.add(lat_.six_normals()[ring.stencil[r]], lat_.interior_contacts().mu[0]);
-        on = split_cones(F, with_ring);
-      }
+      const auto cones_with_ring = [&](double ring_mu) {
+        ContactSet with_ring = c;
+        for (int r = 0; r < ring.count; ++r) with_ring.add(lat_.six_normals()[ring.stencil[r]], ring_mu);
+        return split_cones(F, with_ring);
+      };
+      SplitResult on = cones_with_ring(0.0);
+      if (!on.ok) on = cones_with_ring(lat_.interior_contacts().mu[0]);
       if (on.ok) {
         ++counters_.ring_supports;
         site->ring = ring;
