@@ -34,7 +34,7 @@ struct PairArrays {
 inline constexpr std::uint32_t kMaxPairRow = 256;
 // Rows per block of the pair pass (and of the fused pass's gathers).
 inline constexpr std::uint32_t kBlockRows = 16;
-// Rows [begin, end) in blocks of up to 16 rows; returns the number of
+// Rows [begin, end) in blocks of up to kBlockRows rows; returns the number of
 // touching pairs. The caller spreads ranges of rows over the threads (a row
 // writes only its own grain's sums and its entries).
 std::size_t hooke_rows(const PairArrays& a, std::size_t begin, std::size_t end);

@@ -4,6 +4,9 @@
 
 namespace silo::io {
 
+// The default of every fill point, outlet and apex: SiloSection::central_point.
+#define SILO_CENTRAL_POINT "default: section centroid, or the inscribed circle's centre if that is outside"
+
 // Every key a config may hold (DESIGN §8). Units are SI, angles in degrees.
 const std::vector<KeyInfo>& known_keys() {
   static const std::vector<KeyInfo> keys{
@@ -19,10 +22,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"silo.outlet_shape", "none|circle|rectangle (default none)"},
       {"silo.outlet_size", "outlet diameter (circle) or extent along x (rectangle) (m)"},
       {"silo.outlet_depth", "rectangular outlet: extent along y (m, default outlet_size)"},
-      {"silo.outlet_x",
-       "outlet centre x (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
-      {"silo.outlet_y",
-       "outlet centre y (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
+      {"silo.outlet_x", "outlet centre x (m, " SILO_CENTRAL_POINT ")"},
+      {"silo.outlet_y", "outlet centre y (m, " SILO_CENTRAL_POINT ")"},
       {"silo.hopper_height", "hopper height below the walls (m; 0 = flat floor)"},
       {"silo.hopper_outlet", "hopper bottom opening, measured like d_c (m)"},
       {"material.name",
@@ -42,10 +43,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"ca.supports", "3 (the FCC tripod, default) | 6 (the ring of six base grains around the hollow)"},
       {"ca.wall", "grains (rough wall of fixed grains, default) | smooth (wall plane with phi_w)"},
       {"ca.surface", "flat (default) | heap (cone at the angle of repose from ca.heap_x/y)"},
-      {"ca.heap_x",
-       "heap apex x (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
-      {"ca.heap_y",
-       "heap apex y (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
+      {"ca.heap_x", "heap apex x (m, " SILO_CENTRAL_POINT ")"},
+      {"ca.heap_y", "heap apex y (m, " SILO_CENTRAL_POINT ")"},
       {"ca.layers", "grain layers (default: fill to silo.height)"},
       {"ca.periodic", "true: laterally periodic rectangle without walls, for validation (default false)"},
       {"ca.random_tries", "draws of the random rule before it shrinks toward a feasible split (default 16)"},
@@ -69,12 +68,8 @@ const std::vector<KeyInfo>& known_keys() {
        "(from an inlet at fill_x, fill_y: a heap)"},
       {"dem.rate", "rain/point: grains inserted per second (or dem.mass_rate)"},
       {"dem.mass_rate", "rain/point: kg inserted per second (or dem.rate)"},
-      {"dem.fill_x",
-       "point: inlet centre x (m, default: section centroid, or the inscribed circle's centre if that is "
-       "outside)"},
-      {"dem.fill_y",
-       "point: inlet centre y (m, default: section centroid, or the inscribed circle's centre if that is "
-       "outside)"},
+      {"dem.fill_x", "point: inlet centre x (m, " SILO_CENTRAL_POINT ")"},
+      {"dem.fill_y", "point: inlet centre y (m, " SILO_CENTRAL_POINT ")"},
       {"dem.inlet_diameter", "point: inlet diameter (m, default 6 grain diameters)"},
       {"dem.insert_height", "rain/point: highest insertion centre (m, default silo.height - d/2)"},
       {"dem.insert_speed", "rain/point: downward speed of an inserted grain (m/s, default 0)"},
@@ -102,10 +97,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"deposit.grains",
        "grains to drop (default: enough to fill deposit.fill_height at 0.6 solid fraction)"},
       {"deposit.fill", "rain (uniform over the section, default) | point (inlet at fill_x, fill_y)"},
-      {"deposit.fill_x",
-       "point inlet x (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
-      {"deposit.fill_y",
-       "point inlet y (m, default: section centroid, or the inscribed circle's centre if that is outside)"},
+      {"deposit.fill_x", "point inlet x (m, " SILO_CENTRAL_POINT ")"},
+      {"deposit.fill_y", "point inlet y (m, " SILO_CENTRAL_POINT ")"},
       {"deposit.fill_height", "stop when the packing top reaches this height (m, default silo.height)"},
       {"deposit.r_min", "smallest grain radius, uniform distribution (m, default 0.45 grain_diameter)"},
       {"deposit.r_max", "largest grain radius, uniform distribution (m, default 0.55 grain_diameter)"},
@@ -119,6 +112,7 @@ const std::vector<KeyInfo>& known_keys() {
       {"output.vtk", "write VTK files (true|false, default false)"},
       {"output.plot", "write a PNG plot with tools/plot_profile.py (true|false, default false)"},
   };
+#undef SILO_CENTRAL_POINT
   return keys;
 }
 
