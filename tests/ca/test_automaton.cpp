@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 
+#include "ca_fixtures.hpp"
 #include "silo/ca/automaton.hpp"
 #include "silo/ca/ensemble.hpp"
 #include "silo/geometry/shapes.hpp"
@@ -15,20 +16,9 @@
 using namespace silo;
 using namespace silo::ca;
 
+using namespace silo::ca::test;
+
 namespace {
-
-const double mu30 = std::tan(30.0 * pi / 180.0);
-const double mu_w = 0.38;
-
-LatticeOptions options(double d, WallMode wall = WallMode::grains, bool periodic = false) {
-  LatticeOptions o;
-  o.grain_diameter_m = d;
-  o.wall = wall;
-  o.mu = mu30;
-  o.mu_w = mu_w;
-  o.periodic = periodic;
-  return o;
-}
 
 CaParams params(Rule rule, int layers) {
   CaParams p;
@@ -129,9 +119,7 @@ TEST(Automaton, NormalRulePointLoadMakesThreeStraightRays) {
   const double d = 0.01;
   const Lattice lat(geometry::make_circle(1.0, 64), options(d));
   const Phase& top = lat.phase(0);
-  std::int32_t centre = 0;
-  for (std::int32_t c = 0; c < top.cells; ++c)
-    if (top.position[c].norm() < top.position[centre].norm() && top.material[c]) centre = c;
+  const std::int32_t centre = centre_cell(top);
   CaParams p = params(Rule::normal, 40);
   p.grain_weight_N = 0.0;
   CaRunOptions ro;
@@ -171,10 +159,7 @@ TEST(Automaton, NormalRulePointLoadMakesThreeStraightRays) {
 // weight (12 layers, walls included in the balance).
 TEST(Automaton, NormalRuleSplitsAPullingInteriorSiteAlone) {
   const Lattice lat(geometry::make_rectangle(0.4, 0.4), options(0.01));
-  const Phase& top = lat.phase(0);
-  std::int32_t centre = 0;
-  for (std::int32_t c = 0; c < top.cells; ++c)
-    if (top.position[c].norm() < top.position[centre].norm() && top.material[c]) centre = c;
+  const std::int32_t centre = centre_cell(lat.phase(0));
   const Vec3 gap = lat.support_normals()[0] + lat.support_normals()[1];
   const Vec2 h = Vec2(gap.x(), gap.y()).normalized();
   for (const double weight : {0.0, 1.0}) {

@@ -4,31 +4,14 @@
 
 #include <cmath>
 
+#include "ca_fixtures.hpp"
 #include "silo/ca/automaton.hpp"
 #include "silo/geometry/shapes.hpp"
 
 using namespace silo;
 using namespace silo::ca;
 
-namespace {
-
-LatticeOptions options(double d, WallMode wall) {
-  LatticeOptions o;
-  o.grain_diameter_m = d;
-  o.wall = wall;
-  o.mu = std::tan(30.0 * pi / 180.0);
-  o.mu_w = 0.38;
-  return o;
-}
-
-std::int32_t centre_cell(const Phase& ph) {
-  std::int32_t centre = 0;
-  for (std::int32_t c = 0; c < ph.cells; ++c)
-    if (ph.material[c] && ph.position[c].norm() < ph.position[centre].norm()) centre = c;
-  return centre;
-}
-
-}  // namespace
+using namespace silo::ca::test;
 
 // Every ring cell lies where its stencil normal points: horizontal offset
 // h |n_xy| / |n_z| (= 2 d / sqrt 3) from the site, in the next phase. An
