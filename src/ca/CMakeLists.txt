@@ -2,6 +2,7 @@ add_library(silo_ca
   split_rules.cpp
   cone_split.cpp
   tripod_kernel.cpp
+  block_rng.cpp
   lattice.cpp
   automaton.cpp
   ensemble.cpp)

@@ -1,5 +1,6 @@
 #include "silo/ca/automaton.hpp"
 
+#include "silo/ca/block_rng.hpp"
 #include "silo/ca/tripod_kernel.hpp"
 
 #include <algorithm>
@@ -34,6 +35,7 @@ class Sweep {
         par_(par),
         opt_(opt),
         rng_(opt.seed),
+        block_rng_(opt.seed),
         kernel_(lat.interior_contacts(), lat.normal_inverse()) {
     // x, y, z arrays of stride_ cells each, the stride a multiple of 8 so
     // that all three are equally aligned
@@ -45,6 +47,7 @@ class Sweep {
       for (const Run& r : lat.phase(p).runs) longest = std::max(longest, r.end - r.begin);
     for (auto& s : shares_) s.assign(static_cast<std::size_t>(longest) + 1, 0.0);
     if (par.surface == Surface::heap) build_heap();
+    sort_boundary();
   }
 
   CaResult run() {
@@ -206,22 +209,16 @@ class Sweep {
 
   // Interior sites, `random`: a block of sites is gathered (SoA), every
   // site's first draw made at once by a vectorised kernel, then scattered; a
-  // site whose draw the kernel rejects is redrawn alone. Random numbers are
-  // drawn in site order, so a run is reproducible.
+  // site whose draw the kernel rejects is redrawn alone. The first draws'
+  // uniforms come from the block streams (BlockRng), the redraws' from the
+  // scalar one, each in site order, so a run is reproducible.
   void sweep_random(int k, const Phase& ph, LayerSums& sums) {
     TripodKernel::Block& b = *block_;
     for (const Run& run : ph.runs) {
       for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
         const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
         const int count = gather(k, first, last, b, sums);
-        const int rejected = kernel_.first_draws(b, count);
-        for (int i = 0; rejected > 0 && i < count; ++i) {
-          if (b.accepted[i] != 0.0) continue;
-          Vec3 f[3];
-          redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), k % 3, b.cell[i], f);
-          for (int m = 0; m < 3; ++m)
-            for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
-        }
+        draw_block(k, b, count);
         zero_next_through(std::max(run.sup0, run.sup2) + (last - 1 - run.begin));
         scatter(run, first, last, b, count);
       }
@@ -257,37 +254,59 @@ class Sweep {
   }
 
   // The loads of the sites [first, last) of a run into b (SoA), each with
-  // three uniforms; skips the empty sites (above a heap, or
-  // unloaded in a weightless lattice) and counts the rest. Locals, not
-  // members, in the loop: the stores into b may not alias them.
+  // three uniforms; skips the empty sites (above a heap, or unloaded in a
+  // weightless lattice) and counts the rest. Locals, not members, in the
+  // loops: the stores into b may not alias them.
   int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums) {
     const double* cur = cur_.data();
     const double w_full = par_.grain_weight_N;
     const std::int32_t* appear = par_.surface == Surface::heap ? appear_[k % 3].data() : nullptr;
-    const bool may_be_empty = appear != nullptr || w_full == 0.0;
     const std::ptrdiff_t stride = stride_;
-    Rng rng = rng_;
-    double weight = 0.0, vertical = 0.0;
     int count = 0;
-    for (std::int32_t c = first; c < last; ++c) {
-      const double w = appear != nullptr && k < appear[c] ? 0.0 : w_full;
-      const double fx = cur[c], fy = cur[stride + c], fz = cur[2 * stride + c] - w;
-      if (may_be_empty && w == 0.0 && fx == 0.0 && fy == 0.0 && fz == 0.0) continue;
-      weight += w;
-      vertical -= fz;
-      b.cell[count] = c;
-      b.fx[count] = fx;
-      b.fy[count] = fy;
-      b.fz[count] = fz;
-      const std::uint64_t bits = rng.next();
-      for (int m = 0; m < 3; ++m) b.r[m][count] = unit21(bits, m);
-      ++count;
+    if (appear == nullptr && w_full != 0.0) {  // every site weighs, so every site is loaded
+      count = last - first;
+      for (int i = 0; i < count; ++i) {
+        b.cell[i] = first + i;
+        b.fx[i] = cur[first + i];
+        b.fy[i] = cur[stride + first + i];
+        b.fz[i] = cur[2 * stride + first + i] - w_full;
+      }
+      const double weight = w_full * static_cast<double>(count);
+      sums.weight += weight;
+      sums.vertical += weight - sum4(cur + 2 * stride + first, count);
+    } else {
+      double weight = 0.0, vertical = 0.0;
+      for (std::int32_t c = first; c < last; ++c) {
+        const double w = appear != nullptr && k < appear[c] ? 0.0 : w_full;
+        const double fx = cur[c], fy = cur[stride + c], fz = cur[2 * stride + c] - w;
+        if (w == 0.0 && fx == 0.0 && fy == 0.0 && fz == 0.0) continue;
+        weight += w;
+        vertical -= fz;
+        b.cell[count] = c;
+        b.fx[count] = fx;
+        b.fy[count] = fy;
+        b.fz[count] = fz;
+        ++count;
+      }
+      sums.weight += weight;
+      sums.vertical += vertical;
     }
-    rng_ = rng;
-    sums.weight += weight;
-    sums.vertical += vertical;
+    block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
     sums.sites += count;
     return count;
+  }
+
+  // Every site's split in block b: the first draws at once, then the
+  // rejected ones alone.
+  void draw_block(int k, TripodKernel::Block& b, int count) {
+    const int rejected = kernel_.first_draws(b, count);
+    for (int i = 0; rejected > 0 && i < count; ++i) {
+      if (b.accepted[i] != 0.0) continue;
+      Vec3 f[3];
+      redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), k % 3, b.cell[i], f);
+      for (int m = 0; m < 3; ++m)
+        for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
+    }
   }
 
   // An interior site whose first draw was rejected: the remaining draws,
@@ -333,20 +352,76 @@ class Sweep {
   void sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
     const int p = k % 3;
     const double* cur = cur_.data();
-    double* nxt = nxt_.data();
-    for (const BoundarySite& b : ph.boundary) {
+    if (par_.rule == Rule::random) sweep_boundary_blocks(k, ph, sums);
+    for (const std::int32_t index : own_split_boundary_[p]) {
+      const BoundarySite& b = ph.boundary[index];
       Vec3 F;
       if (!take_load(k, p, b.cell, cur, sums, F)) continue;
       SiteRing ring{p, b.cell, {}};
       const SplitResult s = split(F, b.contacts, &ring);
       add_ring(ring, s, b.contacts.count);
-      for (int j = 0; j < b.contacts.count; ++j) {
-        if (b.target[j] >= 0) {
-          add_to(nxt, b.target[j], s.f[j]);
-        } else {
-          sums.wall_normal += s.f[j].x() * b.wall_normal[j].x() + s.f[j].y() * b.wall_normal[j].y();
-          sums.wall_vertical -= s.f[j].z();
-        }
+      for (int j = 0; j < b.contacts.count; ++j) deliver(b, j, s.f[j], sums);
+    }
+  }
+
+  // `random`, the boundary sites whose contacts are the interior tripod's
+  // (a rough wall's grains sit where the missing supports would): drawn in
+  // blocks like the runs, since one draw alone is a latency-bound chain.
+  void sweep_boundary_blocks(int k, const Phase& ph, LayerSums& sums) {
+    const int p = k % 3;
+    const double* cur = cur_.data();
+    const std::vector<std::int32_t>& sites = tripod_boundary_[p];
+    TripodKernel::Block& b = *block_;
+    std::int32_t index[TripodKernel::block_size];  // entry i is ph.boundary[index[i]]
+    for (std::size_t first = 0; first < sites.size(); first += TripodKernel::block_size) {
+      const std::size_t last = std::min(sites.size(), first + TripodKernel::block_size);
+      int count = 0;
+      for (std::size_t s = first; s < last; ++s) {
+        Vec3 F;
+        if (!take_load(k, p, ph.boundary[sites[s]].cell, cur, sums, F)) continue;
+        index[count] = sites[s];
+        b.cell[count] = ph.boundary[sites[s]].cell;
+        b.fx[count] = F.x();
+        b.fy[count] = F.y();
+        b.fz[count] = F.z();
+        ++count;
+      }
+      block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
+      draw_block(k, b, count);
+      for (int i = 0; i < count; ++i)
+        for (int m = 0; m < 3; ++m)
+          deliver(ph.boundary[index[i]], m, Vec3(b.f[m][0][i], b.f[m][1][i], b.f[m][2][i]), sums);
+    }
+  }
+
+  // Contact force j of boundary site b: onto its support, or onto the wall.
+  void deliver(const BoundarySite& b, int j, const Vec3& f, LayerSums& sums) {
+    if (b.target[j] >= 0) {
+      add_to(nxt_.data(), b.target[j], f);
+    } else {
+      sums.wall_normal += f.x() * b.wall_normal[j].x() + f.y() * b.wall_normal[j].y();
+      sums.wall_vertical -= f.z();
+    }
+  }
+
+  // Which boundary sites the `random` rule draws in blocks (tripod_boundary_)
+  // and which are split one by one (own_split_boundary_): all of them for the
+  // other rules.
+  void sort_boundary() {
+    const ContactSet& in = lat_.interior_contacts();
+    const auto is_interior_tripod = [&in](const ContactSet& c) {
+      if (c.count != 3) return false;
+      for (int j = 0; j < 3; ++j)
+        if (c.n[j] != in.n[j] || c.t[j] != in.t[j] || c.tau_lo[j] != in.tau_lo[j] ||
+            c.tau_hi[j] != in.tau_hi[j])
+          return false;
+      return true;
+    };
+    for (int p = 0; p < 3; ++p) {
+      const std::vector<BoundarySite>& sites = lat_.phase(p).boundary;
+      for (std::int32_t i = 0; i < static_cast<std::int32_t>(sites.size()); ++i) {
+        const bool blocks = par_.rule == Rule::random && is_interior_tripod(sites[i].contacts);
+        (blocks ? tripod_boundary_ : own_split_boundary_)[p].push_back(i);
       }
     }
   }
@@ -489,6 +564,7 @@ class Sweep {
   const CaParams& par_;
   const CaRunOptions& opt_;
   Rng rng_;
+  BlockRng block_rng_;  // the first draws' uniforms
   TripodKernel kernel_;
   std::unique_ptr<TripodKernel::Block> block_ = std::make_unique<TripodKernel::Block>();
   CaCounters counters_;
@@ -497,6 +573,7 @@ class Sweep {
   std::array<std::vector<double>, 3> shares_;      // sweep_normal's shares of one run
   std::int32_t next_cells_ = 0, next_zeroed_ = 0;  // cells of the next layer, and how many are zeroed
   std::array<std::vector<std::int32_t>, 3> appear_;
+  std::array<std::vector<std::int32_t>, 3> tripod_boundary_, own_split_boundary_;  // sort_boundary()
 };
 
 }  // namespace
