@@ -28,11 +28,19 @@ namespace {
 // The block loop, cloned per instruction set and chosen at load time. The
 // module is compiled with -ffp-contract=off: no clone fuses a multiply and an
 // add, so every clone and the scalar loop round alike.
+//
+// The rejection count is a 32-bit integer on purpose: the loop's narrowest
+// type sets how many sites one vector iteration takes, so 32-bit lanes make
+// it eight sites with AVX2, every double operation issued as two
+// independent halves. A draw is one long dependent chain that a four-site
+// iteration cannot hide (Zen 1's reorder window holds a fraction of an
+// iteration); two interleaved chains took 30 instead of 36 ns a site there.
+// 16-bit lanes (four chains) were no faster.
 __attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(const TripodKernel& kernel,
                                                                                    TripodKernel::Block& b,
                                                                                    int n) {
   const TripodKernel k = kernel;  // a local copy: no aliasing with the stores into b
-  std::int64_t rejected = 0;      // an integer sum: it vectorises
+  std::int32_t rejected = 0;      // 32 bits: see above
   for (int i = 0; i < n; ++i) {
     const double fx = b.fx[i], fy = b.fy[i], fz = b.fz[i];
     const TripodKernel::Relabel rl = k.shares(fx, fy, fz);
