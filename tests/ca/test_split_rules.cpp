@@ -2,6 +2,7 @@
 // limit to round-off for every rule, and the closed-form cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -119,35 +120,126 @@ TEST(SplitRules, EveryRuleIsExactAndAdmissibleOnRandomLoads) {
 }
 
 // The interior kernel and the generic sampler are one algorithm in two
-// algebras: from the same random bits they must give the same split, up to
-// the round-off of the interval ends (1e-9 of the load), and the kernel's
-// splits are exact and admissible. Loads up to the edge of the admissible
-// cone (tilts beyond the frictionless one) are included.
+// algebras: from the same random bits they must give the same split, and the
+// kernel's splits are exact and admissible. Loads up to the edge of the
+// admissible cone (tilts beyond the frictionless one) are included.
+//
+// The kernel draws in float intervals (the generic sampler in double), so
+// the splits agree to float round-off, not double: the interval ends differ
+// by a few float ulps (6e-8 relative), which the split carries over to the
+// forces at O(1) gain (at most 4.8e-7 |F| in 2e5 loads). 2e-6 |F| is four
+// times that: a few steps of the 21-bit uniforms (one step, 5e-7 of an
+// interval of length O(1), moves the forces by about as much), which no
+// statistic of the splits resolves, while an interval computed wrongly
+// rather than rounded moves them by orders of magnitude more. A draw that
+// lands within round-off of where G_j = 0 may be accepted by one and
+// rejected by the other, and the two then accept different draws or none:
+// at most one load in 2e5 did in three such samples, none of these 20000;
+// more than 2 here (1e-4) means the intervals are wrong, not rounded.
 TEST(SplitRules, InteriorKernelMatchesTheGenericSampler) {
   const ContactSet c = tripod(mu30);
   Eigen::Matrix3d N;
   for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
   const TripodKernel kernel(c, N.inverse());
   Rng load_rng(11);
-  int accepted = 0;
+  int accepted = 0, disagreed = 0;
   for (int i = 0; i < 20000; ++i) {
     const double az = load_rng.uniform(0, 2 * pi), tilt = load_rng.uniform(0, 1.6);
     const Vec3 F(tilt * std::cos(az), tilt * std::sin(az), -1.0);
     Rng a(i), b(i);
     Vec3 fk[3], fg[3];
     const bool ok_k = kernel.random(F, a, 4, fk), ok_g = random_tripod_draws(F, c, b, 4, fg);
-    ASSERT_EQ(ok_k, ok_g) << "load " << i;
+    if (ok_k) {
+      SplitResult s;
+      std::copy(fk, fk + 3, s.f.begin());
+      s.ok = true;
+      expect_valid(F, c, s, "kernel");
+    }
+    if (ok_k != ok_g) {
+      ++disagreed;
+      continue;
+    }
     if (!ok_k) continue;
     ++accepted;
-    SplitResult s;
-    for (int j = 0; j < 3; ++j) {
-      EXPECT_LT((fk[j] - fg[j]).norm(), 1e-9 * F.norm()) << "load " << i << " contact " << j;
-      s.f[j] = fk[j];
-    }
-    s.ok = true;
-    expect_valid(F, c, s, "kernel");
+    double diff = 0;
+    for (int j = 0; j < 3; ++j) diff = std::max(diff, (fk[j] - fg[j]).norm());
+    disagreed += diff >= 2e-6 * F.norm();
   }
+  EXPECT_LE(disagreed, 2);
   EXPECT_GT(accepted, 15000);  // tilts beyond ~1.4 leave the cone of phi = 30 deg
+}
+
+// The kernel's float intervals must not loosen any guarantee: every drawn
+// |tau| <= mu exactly (also where float(mu) rounds above mu, as for 0.3),
+// and every accepted draw is an exact split without tension. Loads just
+// inside the edge of the admissible cone (found by bisection on the
+// kernel's own test), where the intervals are shortest and float round-off
+// matters most, each with random uniforms and the extreme ones (0 and the
+// largest 21-bit value); their first draws also go through the vectorised
+// block.
+TEST(SplitRules, KernelDrawsStayWithinMuNearTheConeEdge) {
+  auto b = std::make_unique<TripodKernel::Block>();
+  for (const double mu : {mu30, 0.3}) {
+    const ContactSet c = tripod(mu);
+    Eigen::Matrix3d N;
+    for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
+    const TripodKernel kernel(c, N.inverse());
+    const auto admissible = [&](const Vec3& F) {
+      const TripodKernel::Prep pr = kernel.prepare(kernel.shares(F.x(), F.y(), F.z()));
+      return pr.ok1 || pr.ok2;
+    };
+    Rng rng(17);
+    int accepted = 0, block_accepted = 0;
+    for (int k = 0; k < 64; ++k) {
+      const double az = 2 * pi * (k + 0.5) / 64;
+      const Vec3 dir(std::cos(az), std::sin(az), 0);
+      double in = 0.0, out = 4.0;  // the edge's tilt, by bisection
+      for (int step = 0; step < 60; ++step) {
+        const double mid = 0.5 * (in + out);
+        (admissible(Vec3(0, 0, -1) + mid * dir) ? in : out) = mid;
+      }
+      const int n = TripodKernel::block_size;
+      for (int i = 0; i < n; ++i) {
+        const Vec3 F = Vec3(0, 0, -1) + in * (1.0 - 1e-7 * std::pow(10.0, i % 7)) * dir;  // 1e-7 .. 0.1 in
+        const std::uint64_t bits = rng.next();
+        double r[3];
+        for (int m = 0, pattern = i % 27; m < 3; ++m, pattern /= 3) {
+          const int extreme = pattern % 3;  // random, 0 or the largest uniform
+          r[m] = extreme == 1 ? 0.0 : extreme == 2 ? 1.0 - 0x1.0p-21 : unit21(bits, m);
+          b->r[m][i] = r[m];
+        }
+        b->fx[i] = F.x();
+        b->fy[i] = F.y();
+        b->fz[i] = F.z();
+        const TripodKernel::Relabel rl = kernel.shares(F.x(), F.y(), F.z());
+        double a[3], tau[3];
+        if (!kernel.draw(kernel.prepare(rl), r[0], r[1], r[2],
+                         TripodKernel::amplification_cap2(F.x(), F.y(), F.z()), a, tau))
+          continue;
+        ++accepted;
+        SplitResult s;
+        s.ok = true;
+        for (int m = 0; m < 3; ++m) {
+          const double am = rl.back(m, a), tm = rl.back(m, tau);
+          ASSERT_LE(std::abs(tm), mu) << "mu " << mu << " load " << k << "/" << i;
+          EXPECT_GE(am, 0.0);
+          s.f[m] = am * (c.n[m] + tm * c.t[m]);
+        }
+        expect_valid(F, c, s, "kernel near the edge");
+      }
+      kernel.first_draws(*b, n);
+      for (int i = 0; i < n; ++i) {
+        if (b->accepted[i] != 1.0) continue;
+        ++block_accepted;
+        SplitResult s;
+        s.ok = true;
+        for (int m = 0; m < 3; ++m) s.f[m] = Vec3(b->f[m][0][i], b->f[m][1][i], b->f[m][2][i]);
+        expect_valid(Vec3(b->fx[i], b->fy[i], b->fz[i]), c, s, "block near the edge");
+      }
+    }
+    EXPECT_EQ(block_accepted, accepted);
+    EXPECT_GT(accepted, 64 * 64 / 2) << "mu " << mu;  // the test must see accepted draws
+  }
 }
 
 // The automaton takes every site's first draw in vectorised blocks (an
