@@ -13,12 +13,6 @@ TripodKernel::TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse
   const Vec3 m0 = n_inverse * c.t[0];
   g_ = m0.y();
   h_ = m0.x() - g_;
-  // The draw's intervals are float; rounding mu toward zero keeps every
-  // drawn |tau| <= mu exactly.
-  muf_ = static_cast<float>(mu_);
-  if (static_cast<double>(muf_) > mu_) muf_ = std::nextafter(muf_, 0.0f);
-  gf_ = static_cast<float>(g_);
-  hf_ = static_cast<float>(h_);
   for (int j = 0; j < 3; ++j) {
     n_[j] = c.n[j];
     t_[j] = c.t[j];

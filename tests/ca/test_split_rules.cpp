@@ -120,63 +120,43 @@ TEST(SplitRules, EveryRuleIsExactAndAdmissibleOnRandomLoads) {
 }
 
 // The interior kernel and the generic sampler are one algorithm in two
-// algebras: from the same random bits they must give the same split, and the
-// kernel's splits are exact and admissible. Loads up to the edge of the
-// admissible cone (tilts beyond the frictionless one) are included.
-//
-// The kernel draws in float intervals (the generic sampler in double), so
-// the splits agree to float round-off, not double: the interval ends differ
-// by a few float ulps (6e-8 relative), which the split carries over to the
-// forces at O(1) gain (at most 4.8e-7 |F| in 2e5 loads). 2e-6 |F| is four
-// times that: a few steps of the 21-bit uniforms (one step, 5e-7 of an
-// interval of length O(1), moves the forces by about as much), which no
-// statistic of the splits resolves, while an interval computed wrongly
-// rather than rounded moves them by orders of magnitude more. A draw that
-// lands within round-off of where G_j = 0 may be accepted by one and
-// rejected by the other, and the two then accept different draws or none:
-// at most one load in 2e5 did in three such samples, none of these 20000;
-// more than 2 here (1e-4) means the intervals are wrong, not rounded.
+// algebras: from the same random bits they must give the same split, up to
+// the round-off of the interval ends (1e-9 of the load), and the kernel's
+// splits are exact and admissible. Loads up to the edge of the admissible
+// cone (tilts beyond the frictionless one) are included.
 TEST(SplitRules, InteriorKernelMatchesTheGenericSampler) {
   const ContactSet c = tripod(mu30);
   Eigen::Matrix3d N;
   for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
   const TripodKernel kernel(c, N.inverse());
   Rng load_rng(11);
-  int accepted = 0, disagreed = 0;
+  int accepted = 0;
   for (int i = 0; i < 20000; ++i) {
     const double az = load_rng.uniform(0, 2 * pi), tilt = load_rng.uniform(0, 1.6);
     const Vec3 F(tilt * std::cos(az), tilt * std::sin(az), -1.0);
     Rng a(i), b(i);
     Vec3 fk[3], fg[3];
     const bool ok_k = kernel.random(F, a, 4, fk), ok_g = random_tripod_draws(F, c, b, 4, fg);
-    if (ok_k) {
-      SplitResult s;
-      std::copy(fk, fk + 3, s.f.begin());
-      s.ok = true;
-      expect_valid(F, c, s, "kernel");
-    }
-    if (ok_k != ok_g) {
-      ++disagreed;
-      continue;
-    }
+    ASSERT_EQ(ok_k, ok_g) << "load " << i;
     if (!ok_k) continue;
     ++accepted;
-    double diff = 0;
-    for (int j = 0; j < 3; ++j) diff = std::max(diff, (fk[j] - fg[j]).norm());
-    disagreed += diff >= 2e-6 * F.norm();
+    SplitResult s;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_LT((fk[j] - fg[j]).norm(), 1e-9 * F.norm()) << "load " << i << " contact " << j;
+      s.f[j] = fk[j];
+    }
+    s.ok = true;
+    expect_valid(F, c, s, "kernel");
   }
-  EXPECT_LE(disagreed, 2);
   EXPECT_GT(accepted, 15000);  // tilts beyond ~1.4 leave the cone of phi = 30 deg
 }
 
-// The kernel's float intervals must not loosen any guarantee: every drawn
-// |tau| <= mu exactly (also where float(mu) rounds above mu, as for 0.3),
-// and every accepted draw is an exact split without tension. Loads just
-// inside the edge of the admissible cone (found by bisection on the
-// kernel's own test), where the intervals are shortest and float round-off
-// matters most, each with random uniforms and the extreme ones (0 and the
-// largest 21-bit value); their first draws also go through the vectorised
-// block.
+// Where the admissible intervals are shortest, just inside the edge of the
+// admissible cone (found by bisection on the kernel's own test), every drawn
+// |tau| <= mu exactly and every accepted draw is an exact split without
+// tension, for random uniforms and the extreme ones (0 and the largest
+// 21-bit value); their first draws also go through the vectorised block.
+// Two frictions: tan 30 deg and 0.3.
 TEST(SplitRules, KernelDrawsStayWithinMuNearTheConeEdge) {
   auto b = std::make_unique<TripodKernel::Block>();
   for (const double mu : {mu30, 0.3}) {

@@ -1,10 +1,7 @@
 #pragma once
 // The sampler of the `random` split on a tripod (three contacts) for any
 // contact set; tripod_kernel.hpp has the same algorithm for the symmetric
-// interior tripod in cheaper algebra, with its intervals in float. This one
-// stays in double throughout: it is not in the hot loop, it is the
-// reference the kernel is tested against, and float limits would have to
-// be rounded inwards per contact (one-sided wall limits, tau_hi = 0).
+// interior tripod in cheaper algebra.
 
 #include <algorithm>
 #include <cstdint>
@@ -42,27 +39,19 @@ inline double tripod_det(const ContactSet& c, const double tau[3]) {
 [[gnu::always_inline]] inline double unit21(std::uint64_t bits, int field) {
   return static_cast<double>(static_cast<std::int32_t>((bits >> (21 * field)) & 0x1FFFFF)) * 0x1.0p-21;
 }
-// Uniform in [lo, hi] from r uniform in [0, 1), in double or float. The
-// product and the sum may round up past hi: clamped, so that a drawn tau
-// never leaves its limits (the sum of lo and a non-negative term cannot
-// round below lo).
-template <class T>
-[[gnu::always_inline]] inline T uniform_in(T r, T lo, T hi) {
-  return std::min(lo + (hi - lo) * r, hi);
-}
+// Uniform in [lo, hi) from r uniform in [0, 1).
+[[gnu::always_inline]] inline double uniform_in(double r, double lo, double hi) { return lo + (hi - lo) * r; }
 inline double uniform21(std::uint64_t bits, int field, double lo, double hi) {
   return uniform_in(unit21(bits, field), lo, hi);
 }
 
 // [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. Written
 // without branches on the data: the signs are unpredictable in the hot loop.
-// Only narrows [lo, hi], so limits inside [-mu, mu] stay inside.
-template <class T>
-[[gnu::always_inline]] inline bool clip_linear(T c0, T c1, T& lo, T& hi) {
-  const T x = -c0 / c1;  // +-inf or nan for c1 = 0: not used then
-  lo = c1 > T(0) ? std::max(lo, x) : lo;
-  hi = c1 < T(0) ? std::min(hi, x) : hi;
-  return (lo <= hi) & !(c1 == T(0) && c0 < T(0));
+[[gnu::always_inline]] inline bool clip_linear(double c0, double c1, double& lo, double& hi) {
+  const double x = -c0 / c1;  // +-inf or nan for c1 = 0: not used then
+  lo = c1 > 0.0 ? std::max(lo, x) : lo;
+  hi = c1 < 0.0 ? std::min(hi, x) : hi;
+  return (lo <= hi) & !(c1 == 0.0 && c0 < 0.0);
 }
 
 // The admissibility test of a drawn tau (sign-normalised E and det, so no
@@ -80,19 +69,16 @@ inline bool accept_tripod(const ContactSet& c, const double tau[3], double det, 
 }
 
 // Uniform on the union of [lo1, hi1] (if ok1) and [lo2, hi2] (if ok2), from
-// r uniform in [0, 1), in double or float; at least one of them must be
-// non-empty. Clamped like uniform_in: the value lies in the interval drawn.
-template <class T>
-[[gnu::always_inline]] inline T uniform_on_union(T r, bool ok1, T lo1, T hi1, bool ok2, T lo2, T hi2) {
+// r uniform in [0, 1); at least one of them must be non-empty.
+[[gnu::always_inline]] inline double uniform_on_union(double r, bool ok1, double lo1, double hi1, bool ok2,
+                                                      double lo2, double hi2) {
   // An empty interval gets length 0; overlapping ones merge into one.
-  const T len1 = ok1 ? hi1 - lo1 : T(0), len2 = ok2 ? hi2 - lo2 : T(0);
+  const double len1 = ok1 ? hi1 - lo1 : 0.0, len2 = ok2 ? hi2 - lo2 : 0.0;
   const bool merge = ok1 & ok2 & (std::max(lo1, lo2) <= std::min(hi1, hi2));
-  const T mlo = std::min(lo1, lo2), mhi = std::max(hi1, hi2);
-  const T total = merge ? mhi - mlo : len1 + len2;
-  const T u = total * r;
-  const bool first = u < len1;
-  const T lo = merge ? mlo : (first ? lo1 : lo2), hi = merge ? mhi : (first ? hi1 : hi2);
-  return std::min(lo + (merge | first ? u : u - len1), hi);
+  const double mlo = std::min(lo1, lo2), mhi = std::max(hi1, hi2);
+  const double total = merge ? mhi - mlo : len1 + len2;
+  const double u = total * r;
+  return merge ? mlo + u : (u < len1 ? lo1 + u : lo2 + (u - len1));
 }
 
 // The `random` split's sampler on three contacts (split_rules.hpp): j is the

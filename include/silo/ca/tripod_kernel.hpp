@@ -1,10 +1,8 @@
 #pragma once
 // The `random` split on the interior FCC tripod, written for the automaton's
 // hot loop (most sites of a silo are interior): the algorithm of
-// random_tripod_draws (random_split.hpp) in cheaper algebra, with the
-// intervals that choose tau in single precision and the split and its checks
-// in double (see draw); a test checks that both give the same split from the
-// same random bits, to float round-off.
+// random_tripod_draws (random_split.hpp) in cheaper algebra; a test checks
+// that both give the same split from the same random bits.
 //
 // For the symmetric tripod the upward tangents are t_j = (e_z + cos(a) n_j) /
 // sin(a), so in the basis of the normals N^-1 t_j = g (1,1,1) + h e_j with
@@ -21,9 +19,8 @@
 // latency-bound. The automaton therefore makes every site's first draw for a
 // block of sites at once (first_draws: branch-free, vectorised, with an AVX2
 // or AVX-512 clone chosen at run time) and runs the scalar loop only for the
-// rare rejected draw. Both use the same inline draw, with no FMA contraction
-// (and the same float/double conversions in the same places), so the
-// numbers do not depend on the instruction set.
+// rare rejected draw. Both use the same inline draw, with no FMA contraction,
+// so the numbers do not depend on the instruction set.
 
 #include <algorithm>
 #include <cmath>
@@ -144,12 +141,9 @@ class TripodKernel {
 
   // What does not depend on the draw: the admissible set of tau_1, the
   // values for which G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B).
-  // The shares in double for the exact part of the draw, in float (f*) for
-  // its intervals.
   struct Prep {
     double c0, c1, c2, d01, d02, d12;
-    float f0, f1, f2, fd01, fd02, fd12;
-    float lo1, hi1, lo2, hi2;
+    double lo1, hi1, lo2, hi2;
     bool ok1, ok2;
   };
   [[gnu::always_inline]] Prep prepare(const Relabel& rl) const {
@@ -160,18 +154,12 @@ class TripodKernel {
     p.d01 = p.c0 - p.c1;
     p.d02 = p.c0 - p.c2;
     p.d12 = p.c1 - p.c2;
-    p.f0 = static_cast<float>(p.c0);
-    p.f1 = static_cast<float>(p.c1);
-    p.f2 = static_cast<float>(p.c2);
-    p.fd01 = static_cast<float>(p.d01);
-    p.fd02 = static_cast<float>(p.d02);
-    p.fd12 = static_cast<float>(p.d12);
-    const float g = gf_, h = hf_, mu = muf_;
+    const double g = g_, h = h_, mu = mu_;
     p.lo1 = -mu, p.hi1 = mu, p.lo2 = -mu, p.hi2 = mu;
-    const float em = 1.0f - h * mu, ep = 1.0f + h * mu;
-    const float Am = p.f0 * em - g * p.fd02 * mu, Ap = p.f0 * ep + g * p.fd02 * mu;
-    p.ok1 = clip_linear(Am, h * Am + g * p.fd01 * em, p.lo1, p.hi1);
-    p.ok2 = clip_linear(Ap, h * Ap + g * p.fd01 * ep, p.lo2, p.hi2);
+    const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
+    const double Am = p.c0 * em - g * p.d02 * mu, Ap = p.c0 * ep + g * p.d02 * mu;
+    p.ok1 = clip_linear(Am, h * Am + g * p.d01 * em, p.lo1, p.hi1);
+    p.ok2 = clip_linear(Ap, h * Ap + g * p.d01 * ep, p.lo2, p.hi2);
     return p;
   }
 
@@ -179,41 +167,21 @@ class TripodKernel {
   // mobilised frictions tau; true if admissible (no tension, within the cap).
   // tau_1 over its admissible set, tau_2 within G_0 >= 0, tau_0 within
   // G_1 >= 0 (tau_2 fixed) and G_2 >= 0 (tau_1 fixed).
-  //
-  // The intervals are float: float vectors hold twice the lanes, and the
-  // ends' round-off (~6e-8 relative) is below the uniforms' 21-bit
-  // resolution (5e-7). Every tau is clamped into its float interval, inside [-muf_,
-  // muf_] with muf_ <= mu, so |tau| <= mu holds exactly in double. The
-  // split is then computed and checked in double from those tau: det > 0,
-  // G_j >= 0 and the cap decide, so a float interval a little off can only
-  // reject a draw (or make a slightly different one), never accept an
-  // inadmissible split, and equilibrium holds to double round-off.
   [[gnu::always_inline]] bool draw(const Prep& p, double r0, double r1, double r2, double cap2, double* a,
                                    double* tau) const {
-    bool ok;
-    {
-      const float g = gf_, h = hf_, mu = muf_;
-      // 21-bit uniforms: exact in float
-      const float s0 = static_cast<float>(r0), s1 = static_cast<float>(r1), s2 = static_cast<float>(r2);
-      const float t1 = uniform_on_union(s0, p.ok1, p.lo1, p.hi1, p.ok2, p.lo2, p.hi2);
-      const float e1 = 1.0f + h * t1;
-      float lo = -mu, hi = mu;
-      const float A0 = p.f0 * e1 + g * p.fd01 * t1;
-      ok = (p.ok1 | p.ok2) & clip_linear(A0, h * A0 + g * p.fd02 * e1, lo, hi);
-      const float t2 = uniform_in(s1, lo, hi), e2 = 1.0f + h * t2;
-      lo = -mu;
-      hi = mu;
-      const float A1 = p.f1 * e2 + g * p.fd12 * t2, A2 = p.f2 * e1 - g * p.fd12 * t1;
-      ok &= clip_linear(A1, h * A1 - g * p.fd01 * e2, lo, hi);
-      ok &= clip_linear(A2, h * A2 - g * p.fd02 * e1, lo, hi);
-      const float t0 = uniform_in(s2, lo, hi);
-      tau[0] = t0;
-      tau[1] = t1;
-      tau[2] = t2;
-    }
-    const double g = g_, h = h_;
-    const double t0 = tau[0], t1 = tau[1], t2 = tau[2];
-    const double e0 = 1.0 + h * t0, e1 = 1.0 + h * t1, e2 = 1.0 + h * t2;
+    const double g = g_, h = h_, mu = mu_;
+    const double t1 = uniform_on_union(r0, p.ok1, p.lo1, p.hi1, p.ok2, p.lo2, p.hi2);
+    const double e1 = 1.0 + h * t1;
+    double lo = -mu, hi = mu;
+    const double A0 = p.c0 * e1 + g * p.d01 * t1;
+    bool ok = (p.ok1 | p.ok2) & clip_linear(A0, h * A0 + g * p.d02 * e1, lo, hi);
+    const double t2 = uniform_in(r1, lo, hi), e2 = 1.0 + h * t2;
+    lo = -mu;
+    hi = mu;
+    const double A1 = p.c1 * e2 + g * p.d12 * t2, A2 = p.c2 * e1 - g * p.d12 * t1;
+    ok &= clip_linear(A1, h * A1 - g * p.d01 * e2, lo, hi);
+    ok &= clip_linear(A2, h * A2 - g * p.d02 * e1, lo, hi);
+    const double t0 = uniform_in(r2, lo, hi), e0 = 1.0 + h * t0;
     const double e12 = e1 * e2, e02 = e0 * e2, e01 = e0 * e1;
     const double det = e0 * e12 + g * (t0 * e12 + t1 * e02 + t2 * e01);
     const double G0 = p.c0 * e12 + g * (p.d01 * t1 * e2 + p.d02 * t2 * e1);
@@ -224,6 +192,9 @@ class TripodKernel {
     a[0] = G0 * inv;
     a[1] = G1 * inv;
     a[2] = G2 * inv;
+    tau[0] = t0;
+    tau[1] = t1;
+    tau[2] = t2;
     ok &= (a[0] * a[0] * (1.0 + t0 * t0) <= cap2) & (a[1] * a[1] * (1.0 + t1 * t1) <= cap2) &
           (a[2] * a[2] * (1.0 + t2 * t2) <= cap2);
     return ok;
@@ -236,7 +207,6 @@ class TripodKernel {
   Eigen::Matrix3d n_inverse_;
   Vec3 n_[3], t_[3];
   double mu_ = 0.0, g_ = 0.0, h_ = 0.0;
-  float muf_ = 0.0f, gf_ = 0.0f, hf_ = 0.0f;  // muf_ <= mu_: rounded toward zero
 };
 
 }  // namespace silo::ca
