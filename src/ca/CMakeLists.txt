@@ -3,6 +3,7 @@ add_library(silo_ca
   cone_split.cpp
   tripod_kernel.cpp
   block_rng.cpp
+  layer_window.cpp
   lattice.cpp
   automaton.cpp
   ensemble.cpp)

@@ -1,6 +1,7 @@
 #include "silo/ca/automaton.hpp"
 
 #include "silo/ca/block_rng.hpp"
+#include "silo/ca/layer_window.hpp"
 #include "silo/ca/tripod_kernel.hpp"
 
 #include <algorithm>
@@ -48,6 +49,8 @@ class Sweep {
     for (auto& s : shares_) s.assign(static_cast<std::size_t>(longest) + 1, 0.0);
     if (par.surface == Surface::heap) build_heap();
     sort_boundary();
+    if (par.rule == Rule::normal) plan_window(opt.next_layer);
+    pulling_.reserve(64);
   }
 
   CaResult run() {
@@ -158,18 +161,32 @@ class Sweep {
     double* __restrict s0 = shares_[0].data();
     double* __restrict s1 = shares_[1].data();
     double* __restrict s2 = shares_[2].data();
-    for (const Run& run : ph.runs) {
+    const LayerWindow::Plan* plan = window_ ? &window_plans_[k % 3] : nullptr;
+    if (plan != nullptr) window_->begin(nxt, stride_);
+    pulling_.clear();
+    for (std::size_t r = 0; r < ph.runs.size(); ++r) {
+      const Run& run = ph.runs[r];
       const std::int32_t len = run.end - run.begin;
-      zero_next_through(std::max(run.sup0, run.sup2) + len - 1);
+      double* t01 = nxt + run.sup0 - 1;  // x of cell t0 - 1 of site 0
+      double* t2 = nxt + run.sup2;       // x of cell t2 of site 0
+      std::ptrdiff_t ts = stride_;       // y, z are ts, 2 ts further
+      if (plan != nullptr) {
+        window_->make_room(*plan, r);
+        t01 = window_->at(run.sup0 - 1);
+        t2 = window_->at(run.sup2);
+        ts = window_->stride();
+      } else {
+        zero_next_through(std::max(run.sup0, run.sup2) + len - 1);
+      }
       const TripodKernel::RunCounts rc = kernel_.frictionless_run(
           cur + run.begin, cur + stride_ + run.begin, cur + 2 * stride_ + run.begin,
           appear != nullptr ? appear + run.begin : nullptr, k, w_full, len, s0, s1, s2);
       s0[0] = 0.0;
       s1[len] = 0.0;
       {
-        double* __restrict tx = nxt + run.sup0 - 1;  // cell t0 - 1 of site 0
-        double* __restrict ty = tx + stride_;
-        double* __restrict tz = ty + stride_;
+        double* __restrict tx = t01;
+        double* __restrict ty = tx + ts;
+        double* __restrict tz = ty + ts;
         for (std::int32_t i = 0; i <= len; ++i) {
           tx[i] += n[0][0] * s0[i] + n[1][0] * s1[i];
           ty[i] += n[0][1] * s0[i] + n[1][1] * s1[i];
@@ -177,9 +194,9 @@ class Sweep {
         }
       }
       {
-        double* __restrict tx = nxt + run.sup2;
-        double* __restrict ty = tx + stride_;
-        double* __restrict tz = ty + stride_;
+        double* __restrict tx = t2;
+        double* __restrict ty = tx + ts;
+        double* __restrict tz = ty + ts;
         for (std::int32_t i = 0; i < len; ++i) {
           tx[i] += n[2][0] * s2[i];
           ty[i] += n[2][1] * s2[i];
@@ -192,19 +209,45 @@ class Sweep {
       sums.sites += rc.loaded;
       // A pulling site is a loaded one whose shares were all set to zero (N
       // is invertible: no other loaded site has three zero shares).
-      for (std::int32_t i = 0; rc.pulling > 0 && i < len; ++i) {
-        if (s0[i + 1] != 0.0 || s1[i] != 0.0 || s2[i] != 0.0) continue;
-        const std::int32_t c = run.begin + i;
-        const Vec3 F = load_at(cur, c) - Vec3(0, 0, weight_of(k, k % 3, c));
-        if (F.isZero(0.0)) continue;
-        SiteRing ring{k % 3, c, {}};
-        const SplitResult r = split(F, lat_.interior_contacts(), &ring);
-        add_ring(ring, r, 3);
-        add_to(nxt, run.sup0 + i, r.f[0]);
-        add_to(nxt, run.sup0 + i - 1, r.f[1]);
-        add_to(nxt, run.sup2 + i, r.f[2]);
-      }
+      for (std::int32_t i = 0; rc.pulling > 0 && i < len; ++i)
+        if (s0[i + 1] == 0.0 && s1[i] == 0.0 && s2[i] == 0.0)
+          pulling_.push_back({run.begin + i, run.sup0 + i, run.sup2 + i});
     }
+    if (plan != nullptr) {
+      window_->finish(next_cells_);
+      next_zeroed_ = next_cells_;
+    }
+    // After the runs, so that their forces go straight to the layer either way.
+    for (const PullingSite& site : pulling_) {
+      const Vec3 F = load_at(cur, site.cell) - Vec3(0, 0, weight_of(k, k % 3, site.cell));
+      if (F.isZero(0.0)) continue;
+      SiteRing ring{k % 3, site.cell, {}};
+      const SplitResult r = split(F, lat_.interior_contacts(), &ring);
+      add_ring(ring, r, 3);
+      add_to(nxt, site.t0, r.f[0]);
+      add_to(nxt, site.t0 - 1, r.f[1]);
+      add_to(nxt, site.t2, r.f[2]);
+    }
+  }
+
+  // The `normal` sweep's next layer through a window when asked, or when
+  // the two layers exceed 4 MiB (more than half the L3 of this machine), if
+  // every phase's runs fit in a window of at most 2^17 cells (3 MiB). Twice
+  // the widest run's span, so that most runs need no write-out.
+  void plan_window(NextLayer mode) {
+    const bool large = 2.0 * 3.0 * sizeof(double) * static_cast<double>(stride_) > 4.0 * 1024 * 1024;
+    if (mode == NextLayer::direct || lat_.supports() != 3 || (mode == NextLayer::automatic && !large)) return;
+    constexpr std::int32_t max_capacity = 1 << 17;
+    std::int32_t widest = 0;
+    for (int p = 0; p < 3; ++p) {
+      window_plans_[p] = LayerWindow::plan(lat_.phase(p).runs, max_capacity);
+      if (!window_plans_[p].fits) return;
+      for (std::size_t r = 0; r < window_plans_[p].high.size(); ++r)
+        widest = std::max(widest, window_plans_[p].high[r] + 1 - window_plans_[p].final_below[r]);
+    }
+    const std::int32_t capacity = std::min(max_capacity, (16 * widest + 7) / 8 * 8);
+    for (int p = 0; p < 3; ++p) window_plans_[p] = LayerWindow::plan(lat_.phase(p).runs, capacity);
+    window_ = std::make_unique<LayerWindow>(capacity);
   }
 
   // Interior sites, `random`: a block of sites is gathered (SoA), every
@@ -574,6 +617,12 @@ class Sweep {
   std::int32_t next_cells_ = 0, next_zeroed_ = 0;  // cells of the next layer, and how many are zeroed
   std::array<std::vector<std::int32_t>, 3> appear_;
   std::array<std::vector<std::int32_t>, 3> tripod_boundary_, own_split_boundary_;  // sort_boundary()
+  std::unique_ptr<LayerWindow> window_;  // `normal` on a large section (plan_window)
+  std::array<LayerWindow::Plan, 3> window_plans_;
+  struct PullingSite {
+    std::int32_t cell, t0, t2;
+  };
+  std::vector<PullingSite> pulling_;  // sweep_normal's sites split alone
 };
 
 }  // namespace

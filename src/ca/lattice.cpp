@@ -146,7 +146,7 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
           ph.six.push_back(six);
           continue;
         }
-        const bool fast = S == 3 && t[0] >= 0 && t[1] == t[0] - 1 && t[2] >= 0;
+        const bool fast = S == 3 && t[1] >= 0 && t[1] == t[0] - 1 && t[2] >= 0;
         if (fast) {
           const bool extends = run.end == cell && t[0] == run.sup0 + (cell - run.begin) &&
                                t[2] == run.sup2 + (cell - run.begin);

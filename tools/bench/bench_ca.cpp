@@ -20,7 +20,7 @@ ca::Lattice lattice(double diameter_m) {
   return ca::Lattice(geometry::make_circle(diameter_m, 64), o);
 }
 
-void run_rule(benchmark::State& state, ca::Rule rule) {
+void run_rule(benchmark::State& state, ca::Rule rule, ca::NextLayer next = ca::NextLayer::automatic) {
   // range(0): silo diameter in cm (grains of 5 mm)
   const ca::Lattice lat = lattice(static_cast<double>(state.range(0)) / 100.0);
   ca::CaParams p;
@@ -33,6 +33,7 @@ void run_rule(benchmark::State& state, ca::Rule rule) {
     ca::CaRunOptions ro;
     ro.seed = seed++;
     ro.keep_floor = false;
+    ro.next_layer = next;
     const ca::CaResult r = ca::run_ca(lat, p, ro);
     updates += r.counters.site_updates;
     benchmark::DoNotOptimize(r.floor_N);
@@ -46,9 +47,15 @@ void run_rule(benchmark::State& state, ca::Rule rule) {
 
 static void BM_CaNormal(benchmark::State& state) { run_rule(state, ca::Rule::normal); }
 static void BM_CaRandom(benchmark::State& state) { run_rule(state, ca::Rule::random); }
+// `normal` with the next layer written in place even where it would go
+// through the window: what the window gains on a section larger than cache
+static void BM_CaNormalDirect(benchmark::State& state) {
+  run_rule(state, ca::Rule::normal, ca::NextLayer::direct);
+}
 static void BM_CaFriction(benchmark::State& state) { run_rule(state, ca::Rule::friction); }
 // 50 cm (8.9e3 sites/layer, fits in cache) and 6 m (1.3e6 sites/layer, a real silo at 5 mm grains)
 BENCHMARK(BM_CaNormal)->Arg(50)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CaNormalDirect)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CaRandom)->Arg(50)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CaFriction)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 

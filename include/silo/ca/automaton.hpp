@@ -86,9 +86,16 @@ struct LayerLoads {
 // nothing when empty.
 using LayerObserver = std::function<void(int layer, const Phase& phase, const LayerLoads& loads)>;
 
+// How the `normal` sweep writes the next layer: `automatic` streams it
+// through a window (LayerWindow) when the two layers exceed 4 MiB, so do
+// not fit in cache; `direct` and `streamed` force one way (the results are
+// the same bits; tests compare them).
+enum class NextLayer { automatic, direct, streamed };
+
 struct CaRunOptions {
   std::uint64_t seed = 0;
   bool keep_floor = true;
+  NextLayer next_layer = NextLayer::automatic;
   LayerObserver observer;
   // Extra loads on top-layer cells (phase 0): point loads for the ray test.
   std::vector<std::pair<std::int32_t, Vec3>> top_loads;
