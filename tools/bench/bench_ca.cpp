@@ -4,8 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 
 #include "silo/ca/ensemble.hpp"
+#include "silo/ca/tripod_kernel.hpp"
+#include "silo/common/rng.hpp"
 #include "silo/geometry/shapes.hpp"
 
 using namespace silo;
@@ -58,6 +61,34 @@ BENCHMARK(BM_CaNormal)->Arg(50)->Arg(600)->Unit(benchmark::kMillisecond)->UseRea
 BENCHMARK(BM_CaNormalDirect)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CaRandom)->Arg(50)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CaFriction)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The random rule's vectorised first draws alone, on one block of 64 loads
+// tilted up to 0.6 (horizontal / vertical) in random azimuths: ns a site is
+// 1e9 / site_draws_per_s. docs/ca.md quotes it.
+static void BM_FirstDraws(benchmark::State& state) {
+  const ca::Lattice lat = lattice(0.5);
+  const ca::TripodKernel kernel(lat.interior_contacts(), lat.normal_inverse());
+  auto b = std::make_unique<ca::TripodKernel::Block>();
+  Rng load_rng(1), bits_rng(2);
+  const int n = ca::TripodKernel::block_size;
+  for (int i = 0; i < n; ++i) {
+    const double az = load_rng.uniform(0, 2 * pi), tilt = load_rng.uniform(0, 0.6);
+    b->fx[i] = tilt * std::cos(az);
+    b->fy[i] = tilt * std::sin(az);
+    b->fz[i] = -1.0;
+    const std::uint64_t bits = bits_rng.next();
+    for (int m = 0; m < 3; ++m) b->r[m][i] = ca::unit21(bits, m);
+  }
+  std::int64_t draws = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kernel.first_draws(*b, n));
+    benchmark::ClobberMemory();
+    draws += n;
+  }
+  state.counters["site_draws_per_s"] =
+      benchmark::Counter(static_cast<double>(draws), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FirstDraws);
 
 // Ensemble of random runs; range(0) = threads. Compare the rates of /1 and /2.
 static void BM_Ensemble(benchmark::State& state) {
