@@ -6,6 +6,7 @@ add_library(silo_ca
   layer_window.cpp
   lattice.cpp
   automaton.cpp
+  sweep_vector.cpp
   ensemble.cpp)
 add_library(silo::ca ALIAS silo_ca)
 target_link_libraries(silo_ca PUBLIC silo::common silo::geometry PRIVATE OpenMP::OpenMP_CXX)

@@ -79,14 +79,14 @@ void LayerWindow::finish(std::int32_t cells) {
 
 void LayerWindow::write_out(std::int32_t end) {
   if (end <= base_) return;
-  const std::int32_t from_window = std::min(end, high_water_) - base_;  // the rest was never loaded
+  // >= 0: high_water_ >= base_ always; the cells past high_water_ were never loaded
+  const std::int32_t from_window = std::min(end, high_water_) - base_;
   const std::int32_t kept = std::max(high_water_ - end, 0);
   for (int x = 0; x < 3; ++x) {
     double* w = data_.data() + x * static_cast<std::ptrdiff_t>(capacity_);
     double* dst = layer_ + x * stride_ + base_;
     if (from_window > 0) stream(dst, w, from_window);
-    if (end - base_ > from_window)
-      stream(dst + std::max(from_window, 0), nullptr, end - base_ - std::max(from_window, 0));
+    if (end - base_ > from_window) stream(dst + from_window, nullptr, end - base_ - from_window);
     if (kept > 0) std::memmove(w, w + (end - base_), static_cast<std::size_t>(kept) * sizeof(double));
     const std::int32_t dirty = std::max(high_water_ - base_, 0);  // zero what moved down or went out
     std::fill(w + kept, w + std::max(dirty, kept), 0.0);
