@@ -25,7 +25,14 @@ struct LayerSums {
 // The sum of v[0..n) in four interleaved partial sums, added at the end: a
 // fixed order (the same bits with any instruction set) that vectorises and
 // is not one chain of dependent additions.
-double sum4(const double* v, std::int32_t n);
+inline double sum4(const double* v, std::int32_t n) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  std::int32_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l) s[l] += v[i + l];
+  for (; i < n; ++i) s[0] += v[i];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
 
 // One run's mutable state: the two load layers, the RNG and the counters.
 class Sweep {

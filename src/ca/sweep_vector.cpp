@@ -8,15 +8,6 @@
 
 namespace silo::ca::detail {
 
-double sum4(const double* v, std::int32_t n) {
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
-  std::int32_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (int l = 0; l < 4; ++l) s[l] += v[i + l];
-  for (; i < n; ++i) s[0] += v[i];
-  return (s[0] + s[1]) + (s[2] + s[3]);
-}
-
 void Sweep::sweep_normal(int k, const Phase& ph, LayerSums& sums) {
   const double* cur = cur_.data();
   double* nxt = nxt_.data();
