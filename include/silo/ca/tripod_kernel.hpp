@@ -72,10 +72,7 @@ class TripodKernel {
   // a_j >= -tol |F| and costs fewer multiplications; a load between the two
   // is left to split_normal.
   [[gnu::always_inline]] bool frictionless(double fx, double fy, double fz, double* a) const {
-    const auto& N = n_inverse_;
-    a[0] = N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz;
-    a[1] = N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz;
-    a[2] = N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz;
+    for (int j = 0; j < 3; ++j) a[j] = share(j, fx, fy, fz);
     const double lim = -negative_tolerance * std::max(std::max(std::abs(fx), std::abs(fy)), std::abs(fz));
     return (a[0] >= lim) & (a[1] >= lim) & (a[2] >= lim);
   }
@@ -129,11 +126,8 @@ class TripodKernel {
   };
 
   // The frictionless split c = N^-1 F, relabelled; and the cap on |f_j|^2.
-  // Spelled out so that the scalar and the vector code round alike.
   [[gnu::always_inline]] Relabel shares(double fx, double fy, double fz) const {
-    const auto& N = n_inverse_;
-    return Relabel(N(0, 0) * fx + N(0, 1) * fy + N(0, 2) * fz, N(1, 0) * fx + N(1, 1) * fy + N(1, 2) * fz,
-                   N(2, 0) * fx + N(2, 1) * fy + N(2, 2) * fz);
+    return Relabel(share(0, fx, fy, fz), share(1, fx, fy, fz), share(2, fx, fy, fz));
   }
   [[gnu::always_inline]] static double amplification_cap2(double fx, double fy, double fz) {
     return max_amplification * max_amplification * (fx * fx + fy * fy + fz * fz);
@@ -200,10 +194,13 @@ class TripodKernel {
     return ok;
   }
 
-  const Eigen::Matrix3d& n_inverse() const { return n_inverse_; }
-  const Vec3& normal(int m) const { return n_[m]; }
-
  private:
+  // Row j of N^-1 F: contact j's frictionless share, spelled out so that
+  // the scalar and the vector code round alike.
+  [[gnu::always_inline]] double share(int j, double fx, double fy, double fz) const {
+    return n_inverse_(j, 0) * fx + n_inverse_(j, 1) * fy + n_inverse_(j, 2) * fz;
+  }
+
   Eigen::Matrix3d n_inverse_;
   Vec3 n_[3], t_[3];
   double mu_ = 0.0, g_ = 0.0, h_ = 0.0;
