@@ -143,14 +143,14 @@ class Sweep {
   void scatter(const Run& run, std::int32_t first, std::int32_t last, const TripodKernel::Block& b,
                int count);
 
-  // The loads of the sites [first, last) of a run into b (SoA), each with
-  // three uniforms; skips the empty sites (above a heap, or unloaded in a
-  // weightless lattice) and counts the rest. Locals, not members, in the
-  // loops: the stores into b may not alias them.
+  // The loads of the sites [first, last) of a run into b (SoA); skips the
+  // empty sites (above a heap, or unloaded in a weightless lattice) and
+  // counts the rest. Locals, not members, in the loops: the stores into b
+  // may not alias them.
   int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums);
 
-  // Every site's split in block b: the first draws at once, then the
-  // rejected ones alone.
+  // Every site's split in block b: three uniforms a site from the block
+  // streams, the first draws at once, then the rejected ones alone.
   void draw_block(int k, TripodKernel::Block& b, int count);
 
   // An interior site whose first draw was rejected: the remaining draws,

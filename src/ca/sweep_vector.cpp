@@ -176,12 +176,12 @@ int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Bl
     sums.weight += weight;
     sums.vertical += vertical;
   }
-  block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
   sums.sites += count;
   return count;
 }
 
 void Sweep::draw_block(int k, TripodKernel::Block& b, int count) {
+  block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
   const int rejected = kernel_.first_draws(b, count);
   for (int i = 0; rejected > 0 && i < count; ++i) {
     if (b.accepted[i] != 0.0) continue;
@@ -222,7 +222,6 @@ void Sweep::sweep_boundary_blocks(int k, const Phase& ph, LayerSums& sums) {
       b.fz[count] = F.z();
       ++count;
     }
-    block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
     draw_block(k, b, count);
     for (int i = 0; i < count; ++i)
       for (int m = 0; m < 3; ++m)
