@@ -99,8 +99,8 @@ void Sweep::plan_window(NextLayer mode) {
     for (std::size_t r = 0; r < window_plans_[p].high.size(); ++r)
       widest = std::max(widest, window_plans_[p].high[r] + 1 - window_plans_[p].final_below[r]);
   }
+  // The plans hold for the smaller window too: each fits in widest cells.
   const std::int32_t capacity = std::min(max_capacity, (16 * widest + 7) / 8 * 8);
-  for (int p = 0; p < 3; ++p) window_plans_[p] = LayerWindow::plan(lat_.phase(p).runs, capacity);
   window_ = std::make_unique<LayerWindow>(capacity);
 }
 
