@@ -143,15 +143,17 @@ class Sweep {
   void scatter(const Run& run, std::int32_t first, std::int32_t last, const TripodKernel::Block& b,
                int count);
 
-  // The loads of the sites [first, last) of a run into b (SoA); skips the
-  // empty sites (above a heap, or unloaded in a weightless lattice) and
-  // counts the rest. Locals, not members, in the loops: the stores into b
-  // may not alias them.
-  int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums);
+  // Where the loads of the sites [first, last) of a run are read: in place
+  // if every site weighs (so every site is loaded), else gathered into b
+  // (SoA) without the empty sites (above a heap, or unloaded in a
+  // weightless lattice). Counts the sites and fills b.cell. Locals, not
+  // members, in the loops: the stores into b may not alias them.
+  int gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums,
+             TripodKernel::Loads& in);
 
   // Every site's split in block b: three uniforms a site from the block
   // streams, the first draws at once, then the rejected ones alone.
-  void draw_block(int k, TripodKernel::Block& b, int count);
+  void draw_block(int k, const TripodKernel::Loads& in, TripodKernel::Block& b, int count);
 
   // An interior site whose first draw was rejected: the remaining draws,
   // then the deterministic friction split, then the relaxed one.

@@ -109,8 +109,9 @@ void Sweep::sweep_random(int k, const Phase& ph, LayerSums& sums) {
   for (const Run& run : ph.runs) {
     for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
       const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
-      const int count = gather(k, first, last, b, sums);
-      draw_block(k, b, count);
+      TripodKernel::Loads in;
+      const int count = gather(k, first, last, b, sums, in);
+      draw_block(k, in, b, count);
       zero_next_through(std::max(run.sup0, run.sup2) + (last - 1 - run.begin));
       scatter(run, first, last, b, count);
     }
@@ -142,7 +143,8 @@ void Sweep::scatter(const Run& run, std::int32_t first, std::int32_t last, const
     for (int x = 0; x < 3; ++x) add(t2 + i, x, b.f[2][x][i]);
 }
 
-int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums) {
+int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Block& b, LayerSums& sums,
+                  TripodKernel::Loads& in) {
   const double* cur = cur_.data();
   const double w_full = par_.grain_weight_N;
   const std::int32_t* appear = par_.surface == Surface::heap ? appear_[k % 3].data() : nullptr;
@@ -150,12 +152,8 @@ int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Bl
   int count = 0;
   if (appear == nullptr && w_full != 0.0) {  // every site weighs, so every site is loaded
     count = last - first;
-    for (int i = 0; i < count; ++i) {
-      b.cell[i] = first + i;
-      b.fx[i] = cur[first + i];
-      b.fy[i] = cur[stride + first + i];
-      b.fz[i] = cur[2 * stride + first + i] - w_full;
-    }
+    for (int i = 0; i < count; ++i) b.cell[i] = first + i;
+    in = {cur + first, cur + stride + first, cur + 2 * stride + first, w_full};
     const double weight = w_full * static_cast<double>(count);
     sums.weight += weight;
     sums.vertical += weight - sum4(cur + 2 * stride + first, count);
@@ -175,18 +173,19 @@ int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Bl
     }
     sums.weight += weight;
     sums.vertical += vertical;
+    in = {b.fx, b.fy, b.fz, 0.0};
   }
   sums.sites += count;
   return count;
 }
 
-void Sweep::draw_block(int k, TripodKernel::Block& b, int count) {
+void Sweep::draw_block(int k, const TripodKernel::Loads& in, TripodKernel::Block& b, int count) {
   block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
-  const int rejected = kernel_.first_draws(b, count);
+  const int rejected = kernel_.first_draws(in, b, count);
   for (int i = 0; rejected > 0 && i < count; ++i) {
     if (b.accepted[i] != 0.0) continue;
     Vec3 f[3];
-    redraw(Vec3(b.fx[i], b.fy[i], b.fz[i]), k % 3, b.cell[i], f);
+    redraw(Vec3(in.x[i], in.y[i], in.z[i] - in.w), k % 3, b.cell[i], f);
     for (int m = 0; m < 3; ++m)
       for (int x = 0; x < 3; ++x) b.f[m][x][i] = f[m][x];
   }
@@ -222,7 +221,7 @@ void Sweep::sweep_boundary_blocks(int k, const Phase& ph, LayerSums& sums) {
       b.fz[count] = F.z();
       ++count;
     }
-    draw_block(k, b, count);
+    draw_block(k, TripodKernel::Loads{b.fx, b.fy, b.fz, 0.0}, b, count);
     for (int i = 0; i < count; ++i)
       for (int m = 0; m < 3; ++m)
         deliver(ph.boundary[index[i]], m, Vec3(b.f[m][0][i], b.f[m][1][i], b.f[m][2][i]), sums);

@@ -36,13 +36,16 @@ namespace {
 // iteration cannot hide (Zen 1's reorder window holds a fraction of an
 // iteration); two interleaved chains took 30 instead of 36 ns a site there.
 // 16-bit lanes (four chains) were no faster.
-__attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(const TripodKernel& kernel,
-                                                                                   TripodKernel::Block& b,
-                                                                                   int n) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(
+    const TripodKernel& kernel, const TripodKernel::Loads& in, TripodKernel::Block& b, int n) {
   const TripodKernel k = kernel;  // a local copy: no aliasing with the stores into b
-  std::int32_t rejected = 0;      // 32 bits: see above
+  const double* __restrict load_x = in.x;
+  const double* __restrict load_y = in.y;
+  const double* __restrict load_z = in.z;
+  const double w = in.w;
+  std::int32_t rejected = 0;  // 32 bits: see above
   for (int i = 0; i < n; ++i) {
-    const double fx = b.fx[i], fy = b.fy[i], fz = b.fz[i];
+    const double fx = load_x[i], fy = load_y[i], fz = load_z[i] - w;
     const TripodKernel::Relabel rl = k.shares(fx, fy, fz);
     const TripodKernel::Prep pr = k.prepare(rl);
     double a[3], tau[3];
@@ -99,7 +102,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) TripodKernel::RunCo
 
 }  // namespace
 
-int TripodKernel::first_draws(Block& b, int n) const { return first_draws_block(*this, b, n); }
+int TripodKernel::first_draws(const Loads& in, Block& b, int n) const {
+  return first_draws_block(*this, in, b, n);
+}
 TripodKernel::RunCounts TripodKernel::frictionless_run(const double* x, const double* y, const double* z,
                                                        const std::int32_t* appear, int layer, double w_full,
                                                        int n, double* s0, double* s1, double* s2) const {

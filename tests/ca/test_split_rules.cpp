@@ -166,7 +166,7 @@ TEST(SplitRules, KernelDrawsStayWithinMuNearTheConeEdge) {
     const TripodKernel kernel(c, N.inverse());
     const auto admissible = [&](const Vec3& F) {
       const TripodKernel::Prep pr = kernel.prepare(kernel.shares(F.x(), F.y(), F.z()));
-      return pr.ok1 || pr.ok2;
+      return pr.set1.len > 0.0;
     };
     Rng rng(17);
     int accepted = 0, block_accepted = 0;

@@ -45,14 +45,55 @@ inline double uniform21(std::uint64_t bits, int field, double lo, double hi) {
   return uniform_in(unit21(bits, field), lo, hi);
 }
 
-// [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. Written
-// without branches on the data: the signs are unpredictable in the hot loop.
+// [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. The sign
+// of c1 says which side of the root -c0/c1 is kept, with -0 made +0 first,
+// so that c1 = 0 needs no test of its own: the root is then -inf or +inf
+// (all or nothing), or nan for c0 = 0 too, which leaves [lo, hi] as it is
+// (std::max(lo, nan) is lo). Branch-free: the signs are unpredictable in
+// the hot loop.
 [[gnu::always_inline]] inline bool clip_linear(double c0, double c1, double& lo, double& hi) {
-  const double x = -c0 / c1;  // +-inf or nan for c1 = 0: not used then
-  lo = c1 > 0.0 ? std::max(lo, x) : lo;
-  hi = c1 < 0.0 ? std::min(hi, x) : hi;
-  return (lo <= hi) & !(c1 == 0.0 && c0 < 0.0);
+  const double c1p = c1 + 0.0;  // -0 becomes +0, so its sign and the root's agree
+  const double x = -c0 / c1p;
+  const bool down = c1p < 0.0;  // c0 + c1 x >= 0 for x <= the root
+  lo = down ? lo : std::max(lo, x);
+  hi = down ? std::min(hi, x) : hi;
+  return lo <= hi;
 }
+
+// The part of [lo, hi] where c0 + c1 x < 0 is an interval at one of its
+// ends, [lo, root) or (root, hi]: returned as (cl, ch), empty if ch <= cl.
+[[gnu::always_inline]] inline void refused_end(double c0, double c1, double lo, double hi, double& cl,
+                                               double& ch) {
+  const double c1p = c1 + 0.0;
+  const double x = -c0 / c1p;
+  const bool down = c1p < 0.0;
+  cl = down ? x : lo;
+  ch = down ? hi : x;
+}
+
+// The points of [lo, hi] outside the gap [gl, gl + gap], the intersection
+// of two refused ends: the set where either of two linear conditions holds,
+// which may be two intervals, one at each end. Sampled as one interval of
+// length len with the gap cut out, which costs fewer selects than a union
+// of two. (A 0/0 root, possible only for a load exactly on a singular
+// line, may leave its end out of the gap or not; either way every point
+// drawn is admissible, as the draw's own checks make sure.)
+struct OutsideGap {
+  double lo, gl, gap, len, hi;
+  OutsideGap() = default;
+  [[gnu::always_inline]] OutsideGap(double lo_, double hi_, double cl1, double ch1, double cl2, double ch2)
+      : lo(lo_), hi(hi_) {
+    gl = std::max(std::max(cl1, cl2), lo);
+    const double gh = std::min(std::min(ch1, ch2), hi);
+    gap = gh > gl ? gh - gl : 0.0;
+    len = (hi - lo) - gap;
+  }
+  // Uniform on it from r uniform in [0, 1) (clamped: the sum may round past hi).
+  [[gnu::always_inline]] double uniform(double r) const {
+    const double t = lo + len * r;
+    return std::min(t >= gl ? t + gap : t, hi);
+  }
+};
 
 // The admissibility test of a drawn tau (sign-normalised E and det, so no
 // division is needed unless accepted): no contact pulls, none carries more
@@ -66,19 +107,6 @@ inline bool accept_tripod(const ContactSet& c, const double tau[3], double det, 
   const double inv = 1.0 / det;
   for (int j = 0; j < 3; ++j) f[j] = (e[j] * inv) * (c.n[j] + tau[j] * c.t[j]);
   return true;
-}
-
-// Uniform on the union of [lo1, hi1] (if ok1) and [lo2, hi2] (if ok2), from
-// r uniform in [0, 1); at least one of them must be non-empty.
-[[gnu::always_inline]] inline double uniform_on_union(double r, bool ok1, double lo1, double hi1, bool ok2,
-                                                      double lo2, double hi2) {
-  // An empty interval gets length 0; overlapping ones merge into one.
-  const double len1 = ok1 ? hi1 - lo1 : 0.0, len2 = ok2 ? hi2 - lo2 : 0.0;
-  const bool merge = ok1 & ok2 & (std::max(lo1, lo2) <= std::min(hi1, hi2));
-  const double mlo = std::min(lo1, lo2), mhi = std::max(hi1, hi2);
-  const double total = merge ? mhi - mlo : len1 + len2;
-  const double u = total * r;
-  return merge ? mlo + u : (u < len1 ? lo1 + u : lo2 + (u - len1));
 }
 
 // The `random` split's sampler on three contacts (split_rules.hpp): j is the
@@ -97,17 +125,20 @@ inline bool random_tripod_draws(const Vec3& F, const ContactSet& c, Rng& rng, in
   const int j = sP[0] <= sP[1] ? (sP[0] <= sP[2] ? 0 : 2) : (sP[1] <= sP[2] ? 1 : 2);
   const int p = (j + 1) % 3, q = (j + 2) % 3;
   // E_j = P_j + Q_j tau_p + R_j tau_q + S_j tau_p tau_q
-  const auto Ej_in_p = [&](double tq, double& lo, double& hi) {
-    return clip_linear(sg * (L.P[j] + L.R[j] * tq), sg * (L.Q[j] + L.S[j] * tq), lo, hi);
+  // tau_p's admissible set does not depend on the draw: where E_j >= 0 for
+  // tau_q at one of its limits
+  double cl1, ch1, cl2, ch2;
+  const auto Ej_refused = [&](double tq, double& cl, double& ch) {
+    refused_end(sg * (L.P[j] + L.R[j] * tq), sg * (L.Q[j] + L.S[j] * tq), c.tau_lo[p], c.tau_hi[p], cl, ch);
   };
-  // tau_p's admissible set does not depend on the draw
-  double lo1 = c.tau_lo[p], hi1 = c.tau_hi[p], lo2 = lo1, hi2 = hi1;
-  const bool ok1 = Ej_in_p(c.tau_lo[q], lo1, hi1), ok2 = Ej_in_p(c.tau_hi[q], lo2, hi2);
-  if (!(ok1 || ok2)) return false;
+  Ej_refused(c.tau_lo[q], cl1, ch1);
+  Ej_refused(c.tau_hi[q], cl2, ch2);
+  const OutsideGap set_p(c.tau_lo[p], c.tau_hi[p], cl1, ch1, cl2, ch2);
+  if (!(set_p.len > 0.0)) return false;
   for (int attempt = 0; attempt < max_tries; ++attempt) {
     const std::uint64_t bits = rng.next();
     double tau[3];
-    tau[p] = uniform_on_union(unit21(bits, 0), ok1, lo1, hi1, ok2, lo2, hi2);
+    tau[p] = set_p.uniform(unit21(bits, 0));
     double lo = c.tau_lo[q], hi = c.tau_hi[q];
     if (!clip_linear(sg * (L.P[j] + L.Q[j] * tau[p]), sg * (L.R[j] + L.S[j] * tau[p]), lo, hi)) continue;
     tau[q] = uniform21(bits, 1, lo, hi);

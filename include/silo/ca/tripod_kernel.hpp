@@ -48,10 +48,18 @@ class TripodKernel {
     std::int32_t cell[block_size];
   };
 
-  // One draw for each of the first n loads of b (r: three uniforms in [0, 1)
-  // per load); accepted[i] = 1 with f filled if it is admissible. Returns
-  // the number of entries not accepted.
-  int first_draws(Block& b, int n) const;
+  // Where a block's loads are read: site i's load is (x[i], y[i], z[i] - w),
+  // so that a run whose sites all weigh w is read in place, not copied.
+  struct Loads {
+    const double *x, *y, *z;
+    double w;
+  };
+
+  // One draw for each of the first n loads (r: three uniforms in [0, 1) per
+  // load); accepted[i] = 1 with f filled if it is admissible. Returns the
+  // number of entries not accepted. The second form reads b's own loads.
+  int first_draws(const Loads& in, Block& b, int n) const;
+  int first_draws(Block& b, int n) const { return first_draws(Loads{b.fx, b.fy, b.fz, 0.0}, b, n); }
 
   // The frictionless split c = N^-1 F of a run of n consecutive sites, for
   // the `normal` rule's sweep: site i's load is F = (x[i], y[i], z[i] - w)
@@ -86,7 +94,7 @@ class TripodKernel {
   bool random(const Vec3& F, Rng& rng, int max_tries, Vec3* f) const {
     const Relabel rl = shares(F.x(), F.y(), F.z());
     const Prep pr = prepare(rl);
-    if (!(pr.ok1 || pr.ok2)) return false;  // the load lies outside every admissible split
+    if (!(pr.set1.len > 0.0)) return false;  // the load lies outside every admissible split
     const double cap2 = amplification_cap2(F.x(), F.y(), F.z());
     for (int attempt = 0; attempt < max_tries; ++attempt) {
       const std::uint64_t bits = rng.next();
@@ -133,12 +141,11 @@ class TripodKernel {
     return max_amplification * max_amplification * (fx * fx + fy * fy + fz * fz);
   }
 
-  // What does not depend on the draw: the admissible set of tau_1, the
-  // values for which G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B).
+  // What does not depend on the draw: the admissible set of tau_1, where
+  // G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B in either case).
   struct Prep {
     double c0, c1, c2, d01, d02, d12;
-    double lo1, hi1, lo2, hi2;
-    bool ok1, ok2;
+    OutsideGap set1;
   };
   [[gnu::always_inline]] Prep prepare(const Relabel& rl) const {
     Prep p;
@@ -149,11 +156,12 @@ class TripodKernel {
     p.d02 = p.c0 - p.c2;
     p.d12 = p.c1 - p.c2;
     const double g = g_, h = h_, mu = mu_;
-    p.lo1 = -mu, p.hi1 = mu, p.lo2 = -mu, p.hi2 = mu;
     const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
     const double Am = p.c0 * em - g * p.d02 * mu, Ap = p.c0 * ep + g * p.d02 * mu;
-    p.ok1 = clip_linear(Am, h * Am + g * p.d01 * em, p.lo1, p.hi1);
-    p.ok2 = clip_linear(Ap, h * Ap + g * p.d01 * ep, p.lo2, p.hi2);
+    double cl1, ch1, cl2, ch2;
+    refused_end(Am, h * Am + g * p.d01 * em, -mu, mu, cl1, ch1);
+    refused_end(Ap, h * Ap + g * p.d01 * ep, -mu, mu, cl2, ch2);
+    p.set1 = OutsideGap(-mu, mu, cl1, ch1, cl2, ch2);
     return p;
   }
 
@@ -164,23 +172,26 @@ class TripodKernel {
   [[gnu::always_inline]] bool draw(const Prep& p, double r0, double r1, double r2, double cap2, double* a,
                                    double* tau) const {
     const double g = g_, h = h_, mu = mu_;
-    const double t1 = uniform_on_union(r0, p.ok1, p.lo1, p.hi1, p.ok2, p.lo2, p.hi2);
+    const double t1 = p.set1.uniform(r0);
     const double e1 = 1.0 + h * t1;
+    // Each G_j and det are linear in the tau drawn last: G_0 = A0 + tau_2 B0
+    // once tau_1 is known, G_1 = A1 + tau_0 B1, G_2 = A2 + tau_0 B2 and
+    // det = D0 + tau_0 D1 once tau_2 is too; the clips use the same lines.
+    const double A0 = p.c0 * e1 + g * p.d01 * t1, B0 = h * A0 + g * p.d02 * e1;
     double lo = -mu, hi = mu;
-    const double A0 = p.c0 * e1 + g * p.d01 * t1;
-    bool ok = (p.ok1 | p.ok2) & clip_linear(A0, h * A0 + g * p.d02 * e1, lo, hi);
+    bool ok = (p.set1.len > 0.0) & clip_linear(A0, B0, lo, hi);
     const double t2 = uniform_in(r1, lo, hi), e2 = 1.0 + h * t2;
+    const double G0 = A0 + t2 * B0;
+    const double A1 = p.c1 * e2 + g * p.d12 * t2, B1 = h * A1 - g * p.d01 * e2;
+    const double A2 = p.c2 * e1 - g * p.d12 * t1, B2 = h * A2 - g * p.d02 * e1;
     lo = -mu;
     hi = mu;
-    const double A1 = p.c1 * e2 + g * p.d12 * t2, A2 = p.c2 * e1 - g * p.d12 * t1;
-    ok &= clip_linear(A1, h * A1 - g * p.d01 * e2, lo, hi);
-    ok &= clip_linear(A2, h * A2 - g * p.d02 * e1, lo, hi);
-    const double t0 = uniform_in(r2, lo, hi), e0 = 1.0 + h * t0;
-    const double e12 = e1 * e2, e02 = e0 * e2, e01 = e0 * e1;
-    const double det = e0 * e12 + g * (t0 * e12 + t1 * e02 + t2 * e01);
-    const double G0 = p.c0 * e12 + g * (p.d01 * t1 * e2 + p.d02 * t2 * e1);
-    const double G1 = p.c1 * e02 + g * (p.d12 * t2 * e0 - p.d01 * t0 * e2);
-    const double G2 = p.c2 * e01 - g * (p.d02 * t0 * e1 + p.d12 * t1 * e0);
+    ok &= clip_linear(A1, B1, lo, hi);
+    ok &= clip_linear(A2, B2, lo, hi);
+    const double e12 = e1 * e2;
+    const double D0 = e12 + g * (t1 * e2 + t2 * e1), D1 = h * D0 + g * e12;
+    const double t0 = uniform_in(r2, lo, hi);
+    const double det = D0 + t0 * D1, G1 = A1 + t0 * B1, G2 = A2 + t0 * B2;
     ok &= (det > 0.0) & (G0 >= 0.0) & (G1 >= 0.0) & (G2 >= 0.0);
     const double inv = 1.0 / det;
     a[0] = G0 * inv;
