@@ -40,10 +40,14 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void fill_block(std
     s[0] ^= s[3];
     s[2] ^= t;
     s[3] = (s[3] << 45) | (s[3] >> 19);
+    // Field m (bits 21 m .. 21 m + 20) moved straight to the top of the
+    // mantissa (bits 31 .. 51) and masked there: one shift a field, not
+    // two (Zen 1 has one vector shift unit, and the shifts bound this loop).
+    const u64x4 field[3] = {bits << 31, bits << 10, bits >> 11};
     for (int m = 0; m < 3; ++m) {
       // 1 + k 2^-21 is exact (k < 2^21 fills the top of the mantissa), and
       // so is subtracting 1: the result is unit21's k 2^-21, bit for bit.
-      const u64x4 mantissa = ((bits >> (21 * m)) & 0x1FFFFF) << 31;
+      const u64x4 mantissa = field[m] & (0x1FFFFFULL << 31);
       f64x4 x;
       const u64x4 with_exponent = mantissa | one_bits;
       std::memcpy(&x, &with_exponent, sizeof x);

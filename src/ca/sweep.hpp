@@ -47,8 +47,10 @@ class Sweep {
     // x, y, z arrays of stride_ cells each, the stride a multiple of 8 so
     // that all three are equally aligned
     stride_ = (static_cast<std::ptrdiff_t>(lat.max_cells()) + 7) / 8 * 8;
-    cur_.assign(3 * static_cast<std::size_t>(stride_), 0.0);
-    nxt_.assign(3 * static_cast<std::size_t>(stride_), 0.0);
+    // Eight more cells: a block read in place may read up to seven beyond
+    // the last one (TripodKernel::padded).
+    cur_.assign(3 * static_cast<std::size_t>(stride_) + 8, 0.0);
+    nxt_.assign(3 * static_cast<std::size_t>(stride_) + 8, 0.0);
     std::int32_t longest = 0;
     for (int p = 0; p < 3; ++p)
       for (const Run& r : lat.phase(p).runs) longest = std::max(longest, r.end - r.begin);

@@ -107,8 +107,12 @@ void Sweep::plan_window(NextLayer mode) {
 void Sweep::sweep_random(int k, const Phase& ph, LayerSums& sums) {
   TripodKernel::Block& b = *block_;
   for (const Run& run : ph.runs) {
-    for (std::int32_t first = run.begin; first < run.end; first += TripodKernel::block_size) {
-      const std::int32_t last = std::min(run.end, first + TripodKernel::block_size);
+    // Blocks of 64 sites, the last one of up to 96: a kernel call costs
+    // about as much as four sites besides its sites (mostly the draw's
+    // dependent chain draining at its end), and the rows of a small
+    // section are only some 100 sites long.
+    for (std::int32_t first = run.begin, last; first < run.end; first = last) {
+      last = run.end - first <= TripodKernel::block_size ? run.end : first + 64;
       TripodKernel::Loads in;
       const int count = gather(k, first, last, b, sums, in);
       draw_block(k, in, b, count);
@@ -180,7 +184,7 @@ int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Bl
 }
 
 void Sweep::draw_block(int k, const TripodKernel::Loads& in, TripodKernel::Block& b, int count) {
-  block_rng_.fill(b.r[0], b.r[1], b.r[2], count);
+  block_rng_.fill(b.r[0], b.r[1], b.r[2], TripodKernel::padded(count));
   const int rejected = kernel_.first_draws(in, b, count);
   for (int i = 0; rejected > 0 && i < count; ++i) {
     if (b.accepted[i] != 0.0) continue;

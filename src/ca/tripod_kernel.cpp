@@ -37,7 +37,7 @@ namespace {
 // iteration); two interleaved chains took 30 instead of 36 ns a site there.
 // 16-bit lanes (four chains) were no faster.
 __attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(
-    const TripodKernel& kernel, const TripodKernel::Loads& in, TripodKernel::Block& b, int n) {
+    const TripodKernel& kernel, const TripodKernel::Loads& in, TripodKernel::Block& b, int n, int counted) {
   const TripodKernel k = kernel;  // a local copy: no aliasing with the stores into b
   const double* __restrict load_x = in.x;
   const double* __restrict load_y = in.y;
@@ -56,7 +56,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_blo
       for (int x = 0; x < 3; ++x) b.f[m][x][i] = k.force(m, x, am, tm);
     }
     b.accepted[i] = ok ? 1.0 : 0.0;
-    rejected += ok ? 0 : 1;
+    rejected += ok | (i >= counted) ? 0 : 1;
   }
   return static_cast<int>(rejected);
 }
@@ -103,7 +103,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) TripodKernel::RunCo
 }  // namespace
 
 int TripodKernel::first_draws(const Loads& in, Block& b, int n) const {
-  return first_draws_block(*this, in, b, n);
+  return first_draws_block(*this, in, b, padded(n), n);
 }
 TripodKernel::RunCounts TripodKernel::frictionless_run(const double* x, const double* y, const double* z,
                                                        const std::int32_t* appear, int layer, double w_full,

@@ -120,7 +120,8 @@ TEST(TripodKernel, KernelDrawsStayWithinMuNearTheConeEdge) {
 // AVX2 or AVX-512 clone where the machine has one): from the same random
 // bits a block entry must be the scalar kernel's first draw, bit for bit, so
 // that results do not depend on the instruction set. 61 loads per block, not
-// a multiple of any vector width, to cover the loop's tail.
+// a multiple of any vector width: the block is drawn padded to 64, and the
+// padding must not count as rejections.
 TEST(TripodKernel, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
   const ContactSet c = tripod(mu30);
   Eigen::Matrix3d N;
@@ -142,7 +143,8 @@ TEST(TripodKernel, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
       const std::uint64_t bits = bits_rng.next();
       for (int m = 0; m < 3; ++m) b->r[m][i] = unit21(bits, m);
     }
-    kernel.first_draws(*b, n);
+    const int block_rejected = kernel.first_draws(*b, n);
+    int scalar_rejected = 0;
     for (int i = 0; i < n; ++i) {
       Vec3 fs[3], fb[3];
       Rng one = replay;
@@ -151,6 +153,7 @@ TEST(TripodKernel, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
       ASSERT_EQ(ok, b->accepted[i] == 1.0) << "block " << block << " load " << i;
       if (!ok) {
         ++rejected;
+        ++scalar_rejected;
         continue;
       }
       ++accepted;
@@ -158,6 +161,7 @@ TEST(TripodKernel, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
       for (int m = 0; m < 3; ++m)
         for (int x = 0; x < 3; ++x) ASSERT_EQ(fs[m][x], fb[m][x]) << "block " << block << " load " << i;
     }
+    ASSERT_EQ(block_rejected, scalar_rejected) << "block " << block;
   }
   EXPECT_GT(accepted, 10000);
   EXPECT_GT(rejected, 100);  // loads beyond the cone are in the sample

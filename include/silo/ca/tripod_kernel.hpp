@@ -39,7 +39,7 @@ class TripodKernel {
 
   // Loads and random numbers in, one split per load out; SoA so that the
   // block loops vectorise. f is per contact (not relabelled).
-  static constexpr int block_size = 64;
+  static constexpr int block_size = 96;  // entries a block holds (a multiple of 8)
   struct Block {
     alignas(64) double fx[block_size], fy[block_size], fz[block_size];
     alignas(64) double r[3][block_size];
@@ -54,6 +54,13 @@ class TripodKernel {
     const double *x, *y, *z;
     double w;
   };
+
+  // The vector loop takes eight entries an iteration (AVX2); a few left over
+  // would go through its scalar tail at some three times the cost, so a
+  // block is drawn in whole eights: entries n .. padded(n) - 1 are read and
+  // drawn too (their loads and uniforms must be readable) and their results
+  // ignored.
+  static constexpr int padded(int n) { return (n + 7) / 8 * 8; }
 
   // One draw for each of the first n loads (r: three uniforms in [0, 1) per
   // load); accepted[i] = 1 with f filled if it is admissible. Returns the
