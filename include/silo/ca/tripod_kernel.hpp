@@ -193,13 +193,15 @@ class TripodKernel {
     const double A2 = p.c2 * e1 - g * p.d12 * t1, B2 = h * A2 - g * p.d02 * e1;
     lo = -mu;
     hi = mu;
-    ok &= clip_linear(A1, B1, lo, hi);
-    ok &= clip_linear(A2, B2, lo, hi);
+    clip_linear(A1, B1, lo, hi);
+    ok &= clip_linear(A2, B2, lo, hi);  // empty if the first clip left it empty
     const double e12 = e1 * e2;
     const double D0 = e12 + g * (t1 * e2 + t2 * e1), D1 = h * D0 + g * e12;
     const double t0 = uniform_in(r2, lo, hi);
     const double det = D0 + t0 * D1, G1 = A1 + t0 * B1, G2 = A2 + t0 * B2;
-    ok &= (det > 0.0) & (G0 >= 0.0) & (G1 >= 0.0) & (G2 >= 0.0);
+    // One test for the three G_j and one for the three caps (every tau is
+    // finite, so are the G_j: min and max lose no nan that matters)
+    ok &= (det > 0.0) & (std::min(std::min(G0, G1), G2) >= 0.0);
     const double inv = 1.0 / det;
     a[0] = G0 * inv;
     a[1] = G1 * inv;
@@ -207,8 +209,9 @@ class TripodKernel {
     tau[0] = t0;
     tau[1] = t1;
     tau[2] = t2;
-    ok &= (a[0] * a[0] * (1.0 + t0 * t0) <= cap2) & (a[1] * a[1] * (1.0 + t1 * t1) <= cap2) &
-          (a[2] * a[2] * (1.0 + t2 * t2) <= cap2);
+    const double f2_0 = a[0] * a[0] * (1.0 + t0 * t0), f2_1 = a[1] * a[1] * (1.0 + t1 * t1),
+                 f2_2 = a[2] * a[2] * (1.0 + t2 * t2);
+    ok &= std::max(std::max(f2_0, f2_1), f2_2) <= cap2;
     return ok;
   }
 
