@@ -107,12 +107,14 @@ void Sweep::plan_window(NextLayer mode) {
 void Sweep::sweep_random(int k, const Phase& ph, LayerSums& sums) {
   TripodKernel::Block& b = *block_;
   for (const Run& run : ph.runs) {
-    // Blocks of 64 sites, the last one of up to 96: a kernel call costs
-    // about as much as four sites besides its sites (mostly the draw's
-    // dependent chain draining at its end), and the rows of a small
+    // Blocks of 64 sites, the last one of up to block_size (96): a kernel
+    // call costs about as much as four sites besides its sites (mostly the
+    // draw's dependent chain draining at its end), and the rows of a small
     // section are only some 100 sites long.
+    constexpr std::int32_t sites_per_block = 64;
+    static_assert(sites_per_block <= TripodKernel::block_size);
     for (std::int32_t first = run.begin, last; first < run.end; first = last) {
-      last = run.end - first <= TripodKernel::block_size ? run.end : first + 64;
+      last = run.end - first <= TripodKernel::block_size ? run.end : first + sites_per_block;
       TripodKernel::Loads in;
       const int count = gather(k, first, last, b, sums, in);
       draw_block(k, in, b, count);
@@ -177,7 +179,7 @@ int Sweep::gather(int k, std::int32_t first, std::int32_t last, TripodKernel::Bl
     }
     sums.weight += weight;
     sums.vertical += vertical;
-    in = {b.fx, b.fy, b.fz, 0.0};
+    in = TripodKernel::own_loads(b);
   }
   sums.sites += count;
   return count;
@@ -225,7 +227,7 @@ void Sweep::sweep_boundary_blocks(int k, const Phase& ph, LayerSums& sums) {
       b.fz[count] = F.z();
       ++count;
     }
-    draw_block(k, TripodKernel::Loads{b.fx, b.fy, b.fz, 0.0}, b, count);
+    draw_block(k, TripodKernel::own_loads(b), b, count);
     for (int i = 0; i < count; ++i)
       for (int m = 0; m < 3; ++m)
         deliver(ph.boundary[index[i]], m, Vec3(b.f[m][0][i], b.f[m][1][i], b.f[m][2][i]), sums);

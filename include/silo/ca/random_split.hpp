@@ -45,16 +45,23 @@ inline double uniform21(std::uint64_t bits, int field, double lo, double hi) {
   return uniform_in(unit21(bits, field), lo, hi);
 }
 
-// [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. The sign
-// of c1 says which side of the root -c0/c1 is kept, with -0 made +0 first,
-// so that c1 = 0 needs no test of its own: the root is then -inf or +inf
-// (all or nothing), or nan for c0 = 0 too, which leaves [lo, hi] as it is
-// (std::max(lo, nan) is lo). Branch-free: the signs are unpredictable in
-// the hot loop.
+// The root -c0/c1 of c0 + c1 x, and whether the function is >= 0 below it
+// (down) or above it. -0 is made +0 first, so that the sign of c1 and the
+// root's agree and c1 = 0 needs no test of its own: the root is then -inf or
+// +inf (all or nothing), or nan for c0 = 0 too.
+[[gnu::always_inline]] inline void linear_root(double c0, double c1, double& x, bool& down) {
+  const double c1p = c1 + 0.0;
+  x = -c0 / c1p;
+  down = c1p < 0.0;
+}
+
+// [lo, hi] intersected with {x : c0 + c1 x >= 0}; false if empty. A nan
+// root leaves [lo, hi] as it is (std::max(lo, nan) is lo). Branch-free: the
+// signs are unpredictable in the hot loop.
 [[gnu::always_inline]] inline bool clip_linear(double c0, double c1, double& lo, double& hi) {
-  const double c1p = c1 + 0.0;  // -0 becomes +0, so its sign and the root's agree
-  const double x = -c0 / c1p;
-  const bool down = c1p < 0.0;  // c0 + c1 x >= 0 for x <= the root
+  double x;
+  bool down;
+  linear_root(c0, c1, x, down);
   lo = down ? lo : std::max(lo, x);
   hi = down ? std::min(hi, x) : hi;
   return lo <= hi;
@@ -64,9 +71,9 @@ inline double uniform21(std::uint64_t bits, int field, double lo, double hi) {
 // ends, [lo, root) or (root, hi]: returned as (cl, ch), empty if ch <= cl.
 [[gnu::always_inline]] inline void refused_end(double c0, double c1, double lo, double hi, double& cl,
                                                double& ch) {
-  const double c1p = c1 + 0.0;
-  const double x = -c0 / c1p;
-  const bool down = c1p < 0.0;
+  double x;
+  bool down;
+  linear_root(c0, c1, x, down);
   cl = down ? x : lo;
   ch = down ? hi : x;
 }

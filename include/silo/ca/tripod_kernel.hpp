@@ -54,6 +54,8 @@ class TripodKernel {
     const double *x, *y, *z;
     double w;
   };
+  // A block's own loads (fx, fy, fz), for sites copied into it.
+  static Loads own_loads(const Block& b) { return Loads{b.fx, b.fy, b.fz, 0.0}; }
 
   // The vector loop takes eight entries an iteration (AVX2); a few left over
   // would go through its scalar tail at some three times the cost, so a
@@ -66,7 +68,7 @@ class TripodKernel {
   // load); accepted[i] = 1 with f filled if it is admissible. Returns the
   // number of entries not accepted. The second form reads b's own loads.
   int first_draws(const Loads& in, Block& b, int n) const;
-  int first_draws(Block& b, int n) const { return first_draws(Loads{b.fx, b.fy, b.fz, 0.0}, b, n); }
+  int first_draws(Block& b, int n) const { return first_draws(own_loads(b), b, n); }
 
   // The frictionless split c = N^-1 F of a run of n consecutive sites, for
   // the `normal` rule's sweep: site i's load is F = (x[i], y[i], z[i] - w)
