@@ -223,7 +223,8 @@ TEST(Automaton, SaturationDepthScalesWithHydraulicRadius) {
 }
 
 // Convergence: halving d at fixed silo size changes p_h(z)/p_h,sat by a small
-// amount: the fitted z0 by less than 15 % (measured: see README).
+// amount: the fitted z0 by less than 15 % (measured 1.2 %:
+// tools/ca_convergence.sh, README).
 TEST(Automaton, HalvingTheGrainChangesTheNormalisedProfileLittle) {
   const auto section = geometry::make_square(0.3);
   double z0[2];
