@@ -89,18 +89,15 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
   const Vec2 c(0.5 * d_, 0.5 * d_ / sqrt3);
   const Vec2 a1(d_, 0.0), a2(0.5 * d_, 0.5 * sqrt3 * d_);
   const Vec2 r[6] = {c, c - a1, c - a2, c - a1 - a2, c + a1 - a2, c - a1 + a2};
-  Eigen::Matrix3d N;
   for (int k = 0; k < 6; ++k) {
     const Vec3 v(r[k].x(), r[k].y(), -h_);
     six_normals_[k] = v.normalized();
     if (k < 3) {
       normals_[k] = six_normals_[k];
-      N.col(k) = normals_[k];
       interior_.add(normals_[k], opt.mu);
     }
     interior_six_.add(six_normals_[k], opt.mu);
   }
-  n_inverse_ = N.inverse();
   supports_ = opt.supports;
   if (supports_ != 3 && supports_ != 6)
     throw InputError("ca.supports = " + std::to_string(supports_) + ": expected 3 or 6");

@@ -43,7 +43,7 @@ class Sweep {
         opt_(opt),
         rng_(opt.seed),
         block_rng_(opt.seed),
-        kernel_(lat.interior_contacts(), lat.normal_inverse()) {
+        kernel_(lat.interior_contacts()) {
     // x, y, z arrays of stride_ cells each, the stride a multiple of 8 so
     // that all three are equally aligned
     stride_ = (static_cast<std::ptrdiff_t>(lat.max_cells()) + 7) / 8 * 8;

@@ -7,10 +7,13 @@
 
 namespace silo::ca {
 
-TripodKernel::TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse) : n_inverse_(n_inverse) {
+TripodKernel::TripodKernel(const ContactSet& c) {
   if (c.count != 3) throw std::logic_error("TripodKernel: three contacts expected");
+  Eigen::Matrix3d N;
+  for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
+  n_inverse_ = N.inverse();
   mu_ = c.tau_hi[0];
-  const Vec3 m0 = n_inverse * c.t[0];
+  const Vec3 m0 = n_inverse_ * c.t[0];
   g_ = m0.y();
   h_ = m0.x() - g_;
   for (int j = 0; j < 3; ++j) {
@@ -18,7 +21,7 @@ TripodKernel::TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse
     t_[j] = c.t[j];
     Vec3 expected = Vec3::Constant(g_);
     expected[j] += h_;
-    if (!((n_inverse * c.t[j] - expected).norm() <= 1e-12) || c.tau_lo[j] != -mu_ || c.tau_hi[j] != mu_)
+    if (!((n_inverse_ * c.t[j] - expected).norm() <= 1e-12) || c.tau_lo[j] != -mu_ || c.tau_hi[j] != mu_)
       throw std::logic_error("TripodKernel: the tripod is not symmetric");
   }
 }

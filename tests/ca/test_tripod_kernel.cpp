@@ -13,15 +13,6 @@ using namespace silo;
 using namespace silo::ca;
 using namespace silo::ca::test;
 
-namespace {
-// The kernel of a tripod, as the lattice builds it from its contacts.
-TripodKernel kernel_for(const ContactSet& c) {
-  Eigen::Matrix3d N;
-  for (int j = 0; j < 3; ++j) N.col(j) = c.n[j];
-  return TripodKernel(c, N.inverse());
-}
-}  // namespace
-
 // The interior kernel and the generic sampler are one algorithm in two
 // algebras: from the same random bits they must give the same split, up to
 // the round-off of the interval ends (1e-9 of the load), and the kernel's
@@ -29,7 +20,7 @@ TripodKernel kernel_for(const ContactSet& c) {
 // cone (tilts beyond the frictionless one) are included.
 TEST(TripodKernel, InteriorKernelMatchesTheGenericSampler) {
   const ContactSet c = tripod(mu30);
-  const TripodKernel kernel = kernel_for(c);
+  const TripodKernel kernel(c);
   Rng load_rng(11);
   int accepted = 0;
   for (int i = 0; i < 20000; ++i) {
@@ -62,7 +53,7 @@ TEST(TripodKernel, KernelDrawsStayWithinMuNearTheConeEdge) {
   auto b = std::make_unique<TripodKernel::Block>();
   for (const double mu : {mu30, 0.3}) {
     const ContactSet c = tripod(mu);
-    const TripodKernel kernel = kernel_for(c);
+    const TripodKernel kernel(c);
     const auto admissible = [&](const Vec3& F) {
       const TripodKernel::Prep pr = kernel.prepare(kernel.shares(F.x(), F.y(), F.z()));
       return pr.set1.len > 0.0;
@@ -129,7 +120,7 @@ TEST(TripodKernel, KernelDrawsStayWithinMuNearTheConeEdge) {
 // padding must not count as rejections.
 TEST(TripodKernel, BlockFirstDrawsAreTheScalarKernelsBitForBit) {
   const ContactSet c = tripod(mu30);
-  const TripodKernel kernel = kernel_for(c);
+  const TripodKernel kernel(c);
   auto b = std::make_unique<TripodKernel::Block>();
   Rng load_rng(5), bits_rng(6);
   int accepted = 0, rejected = 0;

@@ -67,7 +67,7 @@ BENCHMARK(BM_CaFriction)->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 // 1e9 / site_draws_per_s. docs/ca.md quotes it.
 static void BM_FirstDraws(benchmark::State& state) {
   const ca::Lattice lat = lattice(0.5);
-  const ca::TripodKernel kernel(lat.interior_contacts(), lat.normal_inverse());
+  const ca::TripodKernel kernel(lat.interior_contacts());
   auto b = std::make_unique<ca::TripodKernel::Block>();
   Rng load_rng(1), bits_rng(2);
   const int n = ca::TripodKernel::block_size;

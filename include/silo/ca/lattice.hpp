@@ -99,9 +99,6 @@ class Lattice {
   double h() const { return h_; }  // layer spacing d sqrt(2/3)
   // The three lattice support normals (grain -> support), the same for every phase.
   const std::array<Vec3, 3>& support_normals() const { return normals_; }
-  // Inverse of the matrix whose columns are the support normals: the
-  // frictionless split of a load F is c = normal_inverse * F.
-  const Eigen::Matrix3d& normal_inverse() const { return n_inverse_; }
   const ContactSet& interior_contacts() const { return interior_; }
   const ContactSet& interior_six_contacts() const { return interior_six_; }
   // The six-support stencil's normals: the tripod's, then the ring's far corners.
@@ -132,7 +129,6 @@ class Lattice {
   };
   std::array<Rows, 3> rows_;
   std::array<Vec3, 3> normals_;
-  Eigen::Matrix3d n_inverse_;
   ContactSet interior_;
   std::array<Vec3, 6> six_normals_;
   ContactSet interior_six_;

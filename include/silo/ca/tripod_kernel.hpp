@@ -32,10 +32,9 @@ namespace silo::ca {
 
 class TripodKernel {
  public:
-  // `c`: three contacts with tau in [-mu, mu]; `n_inverse`: the inverse of the
-  // matrix of their normals. Throws std::logic_error if the tripod is not
-  // symmetric in the sense above.
-  TripodKernel(const ContactSet& c, const Eigen::Matrix3d& n_inverse);
+  // `c`: three contacts with tau in [-mu, mu]. Throws std::logic_error if
+  // the tripod is not symmetric in the sense above.
+  explicit TripodKernel(const ContactSet& c);
 
   // Loads and random numbers in, one split per load out; SoA so that the
   // block loops vectorise. f is per contact (not relabelled).
