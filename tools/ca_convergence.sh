@@ -16,7 +16,8 @@ command=(ca) prefix=ca column=p_h_Pa
 [ "$runs" -gt 1 ] && command=(ensemble --set ensemble.runs="$runs") prefix=ensemble column=p_h_mean_Pa
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for d in 0.01 0.005 0.0025; do
+diameters=(0.01 0.005 0.0025)  # m, each half the one before
+for d in "${diameters[@]}"; do
   cat >"$tmp/c.ini" <<EOT
 [silo]
 shape = square
@@ -28,7 +29,7 @@ grain_diameter = $d
 EOT
   "$silo" "${command[@]}" --config "$tmp/c.ini" --out "$tmp/$d" --quiet "$@"
 done
-/usr/bin/python3 - "$tmp" $prefix $column 0.01 0.005 0.0025 <<'EOT'
+/usr/bin/python3 - "$tmp" $prefix $column "${diameters[@]}" <<'EOT'
 import bisect, csv, json, math, sys
 tmp, prefix, column, ds = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 def profile(d):
