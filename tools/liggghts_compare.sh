@@ -47,8 +47,9 @@ for np in $CORES; do
     fi)
   echo "silo on $np thread(s)" >&2
   # The same physics and step count: no early stop (settle_time = max_time),
-  # the last 0.02 s averaged.
-  "$SILO" dem --quiet --config "$ROOT/configs/goda_ebert.ini" --out "$OUT/silo_t$np" --threads "$np" \
+  # the last 0.02 s averaged; a bed still moving then is marked invalid in
+  # its files, and --allow-unsettled keeps the paired run going.
+  "$SILO" dem --quiet --allow-unsettled --config "$ROOT/configs/goda_ebert.ini" --out "$OUT/silo_t$np" --threads "$np" \
     --set dem.grains="$N" --set dem.dt=1e-5 --set dem.restitution=0.5 --set dem.friction=0.5 \
     --set dem.wall_friction=0.5 --set dem.settle_time="$T_STOP" --set dem.max_time="$T_STOP" \
     --set dem.average_time=0.02 --set dem.output_every=2000
@@ -93,7 +94,7 @@ if len(rows) == 2:
 lw = liggghts_walls(os.path.join(out, f"dump.final_np{cores[0]}"))
 s = rows[0][4]
 surface = s["packing"]["surface_height_m"]
-silo = [(surface - float(r["z_m"]), float(r["p_h_Pa"])) for r in csv.DictReader(open(os.path.join(out, f"silo_t{cores[0]}", "dem_layers.csv")))]
+silo = [(surface - float(r["z_m"]), float(r["p_h_Pa"])) for r in csv.DictReader(l for l in open(os.path.join(out, f"silo_t{cores[0]}", "dem_layers.csv")) if not l.startswith("#"))]
 print("\nheight_d  p_h_LIGGGHTS_Pa  p_h_silo_Pa   (2 d bands from the floor; silo bands run from its surface)")
 for k in sorted(lw):
     zc = (k + 0.5) * 2 * d

@@ -21,6 +21,7 @@ struct CommonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> threads;
   bool quiet = false;
+  bool allow_invalid = false;         // --allow-unsettled: exit 0 for an invalid result
   bool resume = false;                // --resume [FILE]
   std::filesystem::path resume_file;  // empty: the newest checkpoint in out_dir
 };

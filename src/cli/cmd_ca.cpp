@@ -33,6 +33,7 @@ struct Prepared {
 Prepared prepare(const CommonOptions& opts, bool ensemble) {
   const auto t0 = Clock::now();
   io::Config c = load_config(opts);
+  io::require_flat_floor(c, "the lattice automaton");
   io::CaSetup s = io::read_ca_setup(c);
   if (ensemble) {
     io::read_ensemble_setup(c);
@@ -47,17 +48,19 @@ Prepared prepare(const CommonOptions& opts, bool ensemble) {
   return Prepared{std::move(c), s, std::move(lat), packing, ref, seconds_since(t0)};
 }
 
-nlohmann::json fit_json(const LayerProfile& prof, const Prepared& p) {
+reference::JanssenFit fit_p_h(const LayerProfile& prof, const Prepared& p) {
   std::vector<double> z, ph;
   for (const auto& r : prof.rows) {
     z.push_back(r.z_m);
     ph.push_back(r.p_h_Pa);
   }
-  const auto f =
-      reference::fit_janssen(z, ph, p.config.material.mu_w(), p.config.silo.section.hydraulic_radius_m());
+  return reference::fit_janssen(z, ph, p.config.material.mu_w(), p.config.silo.section.hydraulic_radius_m());
+}
+
+nlohmann::json fit_json(const reference::JanssenFit& f, const Prepared& p) {
   nlohmann::json j = silo::cli::fit_json(f);
   j["quantity"] = "p_h";
-  j["z0_over_hydraulic_radius"] = f.z0_m / p.config.silo.section.hydraulic_radius_m();
+  if (f.determined()) j["z0_over_hydraulic_radius"] = f.z0_m / p.config.silo.section.hydraulic_radius_m();
   return j;
 }
 
@@ -158,7 +161,8 @@ int run_ca(const CommonOptions& opts) {
   s["counts"] = counters_json(r.counters);
   s["counts"]["floor_sites"] = r.floor.size();
   s["surface_offset_m"] = r.surface_offset_m;
-  s["fit"] = fit_json(prof, p);
+  const reference::JanssenFit fit = fit_p_h(prof, p);
+  s["fit"] = fit_json(fit, p);
   s["elapsed_s"] = seconds_since(t0);
   s["setup_s"] = p.setup_s;
   s["run_s"] = run_s;
@@ -173,10 +177,7 @@ int run_ca(const CommonOptions& opts) {
     std::printf("weight %.6g N = wall %.6g N + floor %.6g N (residual %.2e); wall carries %.1f %%\n",
                 r.weight_N, r.wall_vertical_N, r.floor_N, r.balance_residual(),
                 100 * r.wall_vertical_N / r.weight_N);
-    const auto& f = s["fit"];
-    std::printf("Janssen fit of p_h: p_sat = %.6g Pa, z0 = %.4g m (A/U = %.4g m), K_eff = %.4g, R^2 = %.4f\n",
-                f["p_sat_Pa"].get<double>(), f["z0_m"].get<double>(),
-                p.config.silo.section.hydraulic_radius_m(), f["K_eff"].get<double>(), f["r2"].get<double>());
+    print_fit("p_h", fit, p.config.silo.section.hydraulic_radius_m());
     if (r.counters.relaxed > 0)
       std::printf(
           "note: %lld of %lld site loads lay outside their supports' friction cones; their friction "
@@ -221,7 +222,7 @@ int run_ensemble(const CommonOptions& opts) {
   s["quantiles"] = e.quantiles;
   s["counts"] = counters_json(r.counters);
   s["totals"] = {{"max_balance_residual", r.max_balance_residual}};
-  s["fit"] = fit_json(prof, p);
+  s["fit"] = fit_json(fit_p_h(prof, p), p);
   s["fit"]["quantity"] = "p_h mean";
   s["elapsed_s"] = seconds_since(t0);
   s["run_s"] = run_s;

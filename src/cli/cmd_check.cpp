@@ -48,9 +48,12 @@ int run_check(const CommonOptions& opts) {
               ref.gamma.gamma_N_m3, ref.gamma.source.c_str(), ref.janssen.K,
               reference::to_string(c.reference.K_rule), ref.janssen.mu_w,
               reference::janssen_depth_m(ref.janssen));
-  std::printf("ca             %d layers, rule %s, wall %s, %s surface\n", ca.params.layers,
-              ca::to_string(ca.params.rule), ca.lattice.wall == ca::WallMode::grains ? "grains" : "smooth",
-              ca.params.surface == ca::Surface::flat ? "flat" : "heap");
+  if (c.silo.has_hopper())
+    std::printf("ca             not applicable: the automaton and the deposition model need a flat floor\n");
+  else
+    std::printf("ca             %d layers, rule %s, wall %s, %s surface\n", ca.params.layers,
+                ca::to_string(ca.params.rule), ca.lattice.wall == ca::WallMode::grains ? "grains" : "smooth",
+                ca.params.surface == ca::Surface::flat ? "flat" : "heap");
   if (has_deposit)
     std::printf("deposit        %lld grains, r %.4g-%.4g m, %s fill, wall %s, %s\n",
                 static_cast<long long>(deposit.params.grains), deposit.params.min_radius_m(),

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -77,8 +78,9 @@ void remove_old_checkpoints(const std::filesystem::path& dir) {
 // dem_discharge.csv and the summary's "discharge": the discharged mass over
 // time, the steady mass flow rate and Beverloo's for a circular outlet.
 nlohmann::json discharge_json(const dem::FillState& st, const io::Config& c, double rho_bulk, double d,
-                              std::size_t grains_left, const std::filesystem::path& out_dir) {
-  std::string csv = "t_s,discharged_kg\n";
+                              std::size_t grains_left, const std::filesystem::path& out_dir,
+                              const io::Validity& v) {
+  std::string csv = v.csv_comment() + "t_s,discharged_kg\n";
   for (std::size_t i = 0; i < st.discharge_t_s.size(); ++i)
     csv += io::format_double(st.discharge_t_s[i] - st.discharge_open_s) + "," +
            io::format_double(st.discharge_kg[i]) + "\n";
@@ -102,6 +104,41 @@ nlohmann::json discharge_json(const dem::FillState& st, const io::Config& c, dou
       {"beverloo", "W = 0.58 rho_b sqrt(g) (D - 1.5 d)^2.5, rho_b = rho_s packing_bulk (circular outlets)"}};
   if (circle && w.ok && w_b > 0) j["ratio_to_beverloo"] = w.kg_s / w_b;
   return j;
+}
+
+// A settled bed's wall and floor forces carry its weight to within the
+// window's residual motion: the stop test asks for an unbalanced-force ratio
+// below 1 % (dem.settle_unbalanced), and a bed that passes it balances to
+// well under 1 % (the shipped fills: 1e-4-3e-3). A larger balance error
+// means grains still falling or bouncing in the window.
+constexpr double kBalanceTolerance = 0.02;
+
+// The reasons a finished fill is not a result (issue 16).
+io::Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, double balance_error) {
+  io::Validity v;
+  char buf[320];
+  if (r.stop == dem::StopReason::time_limit) {
+    std::snprintf(buf, sizeof buf,
+                  "did not settle by dem.max_time = %g s: unbalanced-force ratio %.3g (settled below "
+                  "dem.settle_unbalanced = %g), E_kin/(N m g d) = %.3g (below dem.settle_kinetic = %g)",
+                  p.max_time_s, r.at_stop.unbalanced, p.settle_unbalanced, r.at_stop.kinetic_ratio,
+                  p.settle_kinetic);
+    v.reasons.push_back(buf);
+  }
+  if (p.insert != "lattice" && r.insert.inserted < p.grains) {
+    std::snprintf(buf, sizeof buf, "only %llu of dem.grains = %llu grains were inserted",
+                  static_cast<unsigned long long>(r.insert.inserted),
+                  static_cast<unsigned long long>(p.grains));
+    v.reasons.push_back(buf);
+  }
+  if (!(std::abs(balance_error) <= kBalanceTolerance)) {
+    std::snprintf(buf, sizeof buf,
+                  "the wall and floor forces carry the weight to %.3g, more than the tolerance %g: the bed "
+                  "was still moving in the averaging window",
+                  balance_error, kBalanceTolerance);
+    v.reasons.push_back(buf);
+  }
+  return v;
 }
 
 }  // namespace
@@ -191,6 +228,8 @@ int run_dem(const CommonOptions& opts) {
 
   const double carried = r.sums.floor_N + r.sums.wall_vertical_N_total;
   const double samples = std::max(1, r.sums.samples);
+  const double balance_error = carried / samples / r.sums.weight_N - 1.0;
+  const io::Validity validity = fill_validity(r, p, balance_error);
   const std::uint64_t steps_run = engine.steps() - first_step;  // in this process
   const double steps_per_s = double(steps_run) / std::max(run_s, 1e-9);
   nlohmann::json s = summary_header("dem", c, ref);
@@ -223,7 +262,8 @@ int run_dem(const CommonOptions& opts) {
       {"wall_normal_N", r.sums.wall_normal_N_total / samples},
       {"floor_fraction", r.sums.floor_N / samples / r.sums.weight_N},
       {"wall_fraction", r.sums.wall_vertical_N_total / samples / r.sums.weight_N},
-      {"balance_error", carried / samples / r.sums.weight_N - 1.0},
+      {"balance_error", balance_error},
+      {"balance_tolerance", kBalanceTolerance},
       {"mobilised_wall_friction",
        r.sums.wall_normal_N_total > 0 ? r.sums.wall_vertical_N_total / r.sums.wall_normal_N_total : 0.0}};
   s["packing"] = {{"bulk", r.layout.packing_bulk},
@@ -265,7 +305,7 @@ int run_dem(const CommonOptions& opts) {
   }
   if (p.discharge_at_s)
     s["discharge"] =
-        discharge_json(st, c, c.material.density_kg_m3 * r.layout.packing_bulk, d, n, opts.out_dir);
+        discharge_json(st, c, c.material.density_kg_m3 * r.layout.packing_bulk, d, n, opts.out_dir, validity);
   s["checkpoints"] = {{"every_steps", p.checkpoint_every},
                       {"written", checkpoints},
                       {"resumed_from", resumed_from.string()},
@@ -278,22 +318,30 @@ int run_dem(const CommonOptions& opts) {
   s["cpu_s"] = cpu_s;  // on a shared machine: grain-steps per CPU second = grains * steps / cpu_s
   s["grain_steps_per_cpu_s"] = double(n) * double(steps_run) / std::max(cpu_s, 1e-9);
   s["memory_bytes_per_grain"] = double(engine.memory_bytes()) / double(n);
+  validity.add_to(s);
 
-  io::write_file_atomic(opts.out_dir / "dem_layers.csv", io::profile_csv(profile));
-  io::write_file_atomic(opts.out_dir / "dem_energy.csv", energy.text());
+  io::write_file_atomic(opts.out_dir / "dem_layers.csv", validity.csv_comment() + io::profile_csv(profile));
+  io::write_file_atomic(opts.out_dir / "dem_energy.csv", validity.csv_comment() + energy.text());
   io::write_json_atomic(opts.out_dir / "dem_summary.json", s);
   if (!opts.quiet) {
     std::printf(
         "dem: %zu grains, %llu steps of %.3g s (%s at t = %.4g s), %.3g grain-steps/s on %d threads\n", n,
         static_cast<unsigned long long>(engine.steps()), engine.setup().dt_s, dem::to_string(r.stop),
         r.stop_time_s, double(n) * steps_per_s, omp_get_max_threads());
-    std::printf("dem: weight %.6g N = floor %.6g N + walls %.6g N (balance %.2e); packing %.4f; K_eff %.3g\n",
-                r.sums.weight_N, r.sums.floor_N / samples, r.sums.wall_vertical_N_total / samples,
-                carried / samples / r.sums.weight_N - 1.0, r.layout.packing_bulk, fit.K_eff);
-    std::printf("wrote %s, dem_summary.json, dem_energy.csv%s\n", (opts.out_dir / "dem_layers.csv").c_str(),
+    if (validity.valid()) {
+      std::printf("dem: weight %.6g N = floor %.6g N + walls %.6g N (balance %.2e); packing %.4f\n",
+                  r.sums.weight_N, r.sums.floor_N / samples, r.sums.wall_vertical_N_total / samples,
+                  balance_error, r.layout.packing_bulk);
+      print_fit("p_h", fit, c.silo.section.hydraulic_radius_m());
+    } else {
+      std::printf("dem: the result is not valid (%zu reasons, on stderr and in dem_summary.json)\n",
+                  validity.reasons.size());
+    }
+    std::printf("wrote %s, dem_summary.json, dem_energy.csv%s%s\n", (opts.out_dir / "dem_layers.csv").c_str(),
+                p.discharge_at_s ? ", dem_discharge.csv" : "",
                 vtk.frames() ? ", dem_grains.pvd + dem_grains_*.vtp" : "");
   }
-  return 0;
+  return finish(opts, validity);
 }
 
 }  // namespace silo::cli

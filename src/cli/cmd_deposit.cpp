@@ -49,6 +49,7 @@ io::PointCloud grains_cloud(const deposit::Packing& pk, const deposit::ForceResu
 int run_deposit(const CommonOptions& opts) {
   const auto t0 = Clock::now();
   const io::Config c = load_config(opts);
+  io::require_flat_floor(c, "the deposition model");
   const io::DepositSetup setup = io::read_deposit_setup(c);
   io::ensure_output_dir(opts.out_dir);
   const auto& section = c.silo.section;
@@ -128,13 +129,7 @@ int run_deposit(const CommonOptions& opts) {
                {"coordination", bulk.coordination},
                {"grains", bulk.grains},
                {"margin_m", bulk.margin_m}};
-  s["fit"] = {{"p_h",
-               {{"ok", fit.ok},
-                {"p_sat_Pa", fit.p_sat_Pa},
-                {"z0_m", fit.z0_m},
-                {"K_eff", fit.K_eff},
-                {"r2", fit.r2},
-                {"points", fit.points}}}};
+  s["fit"] = {{"p_h", fit_json(fit)}};
   s["deposition_s"] = dep_s;
   s["grains_per_second"] = dep_s > 0 ? static_cast<double>(st.placed) / dep_s : 0.0;
   s["bytes_per_grain"] =
@@ -163,8 +158,7 @@ int run_deposit(const CommonOptions& opts) {
                    "with depth (expected for the frictionless split of an isostatic packing, "
                    "docs/deposit.md)\n",
                    f.max_contact_N / f.weight_N);
-    std::printf("Janssen fit of p_h: K_eff = %.4g, z0 = %.4g m, p_sat = %.4g Pa, R^2 = %.3f\n", fit.K_eff,
-                fit.z0_m, fit.p_sat_Pa, fit.r2);
+    print_fit("p_h", fit, section.hydraulic_radius_m());
     std::printf(
         "wrote deposit_layers.csv, deposit_floor.csv, deposit_forces_hist.csv, deposit_summary.json%s in "
         "%s\n",

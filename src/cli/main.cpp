@@ -1,5 +1,6 @@
 // silo: loads of granular solids on silo walls and floors.
-// Exit status: 0 success, 2 bad input (config, file, value), 1 anything else.
+// Exit status: 0 success, 2 bad input (config, file, value), 3 finished but
+// the result is not valid (io/validity.hpp), 1 anything else.
 
 #include <cstring>
 #include <exception>

@@ -111,7 +111,9 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
       "threads", po::value<int>(&threads), "worker threads (default: all cores)")(
       "resume", po::value<std::string>(&resume)->implicit_value(""),
       "continue from a checkpoint: --resume (the newest in --out) or --resume FILE (silo dem)")(
-      "quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
+      "allow-unsettled", po::bool_switch(&o.allow_invalid),
+      "exit 0 for a finished run whose result is not valid (a DEM bed that did not settle); the files "
+      "still say so")("quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
   // An implicit value is only taken from "--resume=FILE": join "--resume FILE".
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i + 1 < args.size(); ++i)
@@ -157,7 +159,9 @@ void print_main_help() {
     std::cout << "  " << c.name << std::string(10 - std::strlen(c.name), ' ') << c.summary << "\n";
   std::cout << "\ncommon options: --config FILE, --set section.key=value, --out DIR, --seed N,\n"
                "                --threads N, --quiet, --help; silo --version\n"
-               "exit status: 0 success, 2 bad input, 1 other failure\n\nconfig keys:\n";
+               "exit status: 0 success, 2 bad input, 3 finished but the result is not valid\n"
+               "             (e.g. a DEM bed that did not settle; the summary says why), 1 other failure\n\n"
+               "config keys:\n";
   for (const auto& k : io::known_keys())
     std::cout << "  " << k.key << std::string(std::max<std::size_t>(2, 30 - std::strlen(k.key)), ' ')
               << k.help << "\n";

@@ -92,7 +92,10 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
     return std::clamp(static_cast<int>(std::floor((surface_m - z) / band_m)), 0, nb - 1);
   };
   auto lo = [&](int k) { return std::max(0.0, surface_m - (k + 1) * band_m); };
-  auto hi = [&](int k) { return k == 0 ? std::numeric_limits<double>::infinity() : surface_m - k * band_m; };
+  // The top band ends at the equivalent surface: the grains above it (the
+  // rough top, a heap's cone) would otherwise crowd a band's volume that is
+  // not theirs (0.82-0.91 "packing" in the top band).
+  auto hi = [&](int k) { return surface_m - k * band_m; };
   std::vector<double> fn(static_cast<std::size_t>(nb)), fv(fn), solid(fn), coord(fn), count(fn), bad(fn);
   for (std::size_t i = 0; i < pk.size(); ++i) {
     if (!pk.is_grain(i)) continue;

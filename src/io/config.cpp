@@ -209,6 +209,14 @@ Config build_config(const RawConfig& raw) {
   return Config{raw, shape, std::move(silo), std::move(mat), ref, out};
 }
 
+void require_flat_floor(const Config& c, const char* model) {
+  if (!c.silo.has_hopper()) return;
+  throw InputError(
+      describe(c.raw, "silo.hopper_height") + ", " + describe(c.raw, "silo.hopper_outlet") + ": " + model +
+      " models a flat floor only, not a hopper; run silo dem for the hopper, or remove "
+      "silo.hopper_height and silo.hopper_outlet to compute the vertical walls over a flat floor");
+}
+
 UnitWeight reference_unit_weight(const Config& c, double packing_fraction) {
   if (c.material.unit_weight_N_m3) return {*c.material.unit_weight_N_m3, "material.unit_weight"};
   if (c.material.en1991 && !has_key(c.raw, "material.density")) {

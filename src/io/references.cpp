@@ -83,12 +83,12 @@ double HopperReference::x_of_depth(double z_m) const {
 
 ReferenceSetup make_reference_setup(const Config& c, double packing_fraction, UnitWeightBasis basis) {
   ReferenceSetup r;
-  if (basis == UnitWeightBasis::config) {
-    r.gamma = reference_unit_weight(c, packing_fraction);
-  } else {
-    r.gamma.gamma_N_m3 = c.material.density_kg_m3 * gravity_m_s2 * packing_fraction;
-    r.gamma.source = "model: rho_s g packing with the model's packing " + std::to_string(packing_fraction);
-  }
+  r.gamma = reference_unit_weight(
+      c, basis == UnitWeightBasis::config ? packing_fraction : c.reference.packing_fraction);
+  if (basis == UnitWeightBasis::model)
+    r.model_gamma =
+        UnitWeight{c.material.density_kg_m3 * gravity_m_s2 * packing_fraction,
+                   "model: rho_s g packing with the model's packing " + std::to_string(packing_fraction)};
   const auto& section = c.silo.section;
   r.janssen.unit_weight_N_m3 = r.gamma.gamma_N_m3;
   r.janssen.K = reference::lateral_ratio(c.reference.K_rule, c.material.friction_angle_deg, c.material.K);
@@ -121,9 +121,12 @@ void set_hopper_transition(ReferenceSetup& r, double transition_depth_m) {
 
 void set_fill_height(ReferenceSetup& r, double h_c_m) {
   r.en1991_silo.h_c_m = h_c_m;
-  const double slender = h_c_m / r.en1991_silo.d_c_m;
-  r.slenderness = reference::classify_slenderness(slender);
-  r.discharge = reference::discharge_factors(slender);
+  r.vertical_wall = h_c_m > 0.0;
+  if (r.vertical_wall) {
+    const double slender = h_c_m / r.en1991_silo.d_c_m;
+    r.slenderness = reference::classify_slenderness(slender);
+    r.discharge = reference::discharge_factors(slender);
+  }
   set_hopper_transition(r, h_c_m);
 }
 
@@ -156,6 +159,9 @@ void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
     pv[i] = j.p_v_Pa;
     ph[i] = j.p_h_Pa;
     pw[i] = j.p_w_Pa;
+    // Without a vertical wall in the fill a row off the hopper lies above
+    // the surface (z = 0): every load there is zero.
+    if (!r.vertical_wall) continue;
     const auto h = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_h, z);
     const auto w = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_w, z);
     const auto v = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_v, z);
@@ -173,6 +179,14 @@ void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
   profile.add_column("p_vf_en1991_Pa", std::move(pvf));
   profile.add_column("p_he_en1991_Pa", std::move(phe));
   profile.add_column("p_we_en1991_Pa", std::move(pwe));
+  if (!r.model_gamma) return;
+  // Janssen's loads, and the hopper's with p_vft from them, are linear in gamma.
+  const double scale = r.model_gamma->gamma_N_m3 / r.gamma.gamma_N_m3;
+  for (const char* q : {"p_v", "p_h", "p_w"}) {
+    std::vector<double> v = profile.extra_columns.at(std::string(q) + "_janssen_Pa");
+    for (double& x : v) x *= scale;
+    profile.add_column(std::string(q) + "_janssen_model_gamma_Pa", std::move(v));
+  }
 }
 
 namespace {
@@ -221,17 +235,31 @@ nlohmann::json hopper_summary(const HopperReference& h, const reference::En1991M
 nlohmann::json reference_summary(const ReferenceSetup& r) {
   using reference::LoadCase;
   nlohmann::json j;
-  j["janssen"] = {{"unit_weight_N_m3", r.gamma.gamma_N_m3},
-                  {"unit_weight_source", r.gamma.source},
-                  {"K", r.janssen.K},
-                  {"mu_w", r.janssen.mu_w},
-                  {"z0_m", reference::janssen_depth_m(r.janssen)},
-                  {"p_h_saturation_Pa", reference::janssen_saturation_p_h_Pa(r.janssen)}};
+  j["janssen"] = {
+      {"unit_weight_N_m3", r.gamma.gamma_N_m3},
+      {"unit_weight_source", r.gamma.source},
+      {"model_unit_weight_N_m3",
+       r.model_gamma ? nlohmann::json(r.model_gamma->gamma_N_m3) : nlohmann::json()},
+      {"model_unit_weight_source", r.model_gamma ? r.model_gamma->source : "none: no model in this command"},
+      {"K", r.janssen.K},
+      {"mu_w", r.janssen.mu_w},
+      {"z0_m", reference::janssen_depth_m(r.janssen)},
+      {"p_h_saturation_Pa", reference::janssen_saturation_p_h_Pa(r.janssen)}};
   nlohmann::json cases = nlohmann::json::object();
   for (LoadCase c : {LoadCase::max_p_h, LoadCase::max_p_w, LoadCase::max_p_v}) {
     const auto v = reference::characteristic_values(r.en1991, c);
     cases[reference::to_string(c)] = {{"K", v.K}, {"mu", v.mu}, {"phi_i_deg", v.phi_i_deg}};
   }
+  nlohmann::json wall = {{"d_c_m", r.en1991_silo.d_c_m},
+                         {"h_c_m", r.en1991_silo.h_c_m},
+                         {"hc_over_dc", r.en1991_silo.h_c_m / r.en1991_silo.d_c_m},
+                         {"slenderness", reference::to_string(r.slenderness)},
+                         {"C_h", r.discharge.C_h},
+                         {"C_w", r.discharge.C_w}};
+  if (!r.vertical_wall)
+    wall = {{"d_c_m", r.en1991_silo.d_c_m},
+            {"h_c_m", r.en1991_silo.h_c_m},
+            {"vertical_wall", "absent: the fill's surface lies at or below the transition (in the hopper)"}};
   j["en1991"] = {{"gamma_u_N_m3", r.en1991.gamma_u_N_m3},
                  {"K_m", r.en1991.K_m},
                  {"mu_m", r.en1991.mu_m},
@@ -240,13 +268,8 @@ nlohmann::json reference_summary(const ReferenceSetup& r) {
                  {"a_K", r.en1991.a_K},
                  {"a_mu", r.en1991.a_mu},
                  {"a_phi", r.en1991.a_phi},
-                 {"d_c_m", r.en1991_silo.d_c_m},
-                 {"h_c_m", r.en1991_silo.h_c_m},
-                 {"hc_over_dc", r.en1991_silo.h_c_m / r.en1991_silo.d_c_m},
-                 {"slenderness", reference::to_string(r.slenderness)},
-                 {"C_h", r.discharge.C_h},
-                 {"C_w", r.discharge.C_w},
                  {"load_cases", cases}};
+  j["en1991"].update(wall);
   if (r.hopper) j["hopper"] = hopper_summary(*r.hopper, r.en1991);
   return j;
 }

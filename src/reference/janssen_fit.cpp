@@ -11,14 +11,15 @@
 //
 // A minimum at the end of the scan range means the profile is not Janssen-like
 // within the range: z0 >= 1e3 z_max is a hydrostatic (linear) profile, z0 <=
-// 1e-3 z_max a step. The fit is still reported (ok = true, r2 says how good);
-// callers comparing K_eff should look at z0 / z_max.
+// 1e-3 z_max a step. The numbers are kept (ok = true) and `status` says
+// whether they are a result (header).
 
 #include "silo/reference/janssen_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 
 namespace silo::reference {
 namespace {
@@ -56,13 +57,56 @@ constexpr int n_scan = 200;
 constexpr double scan_lo = 1e-3, scan_hi = 1e3;  // z0 range as multiples of z_max
 constexpr double u_tolerance = 1e-10;            // golden-section stop, in ln z0
 
+std::string text(const char* format, double a, double b) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
+
+// The header's criteria, in order: the first that fails is the reason.
+void assess(JanssenFit& f) {
+  f.status = FitStatus::undetermined;
+  if (f.points < kFitMinPoints) {
+    f.reason = "only " + std::to_string(f.points) + " points (at least " + std::to_string(kFitMinPoints) +
+               " needed)";
+  } else if (!f.ok) {
+    f.reason = "the profile is flat or zero";
+  } else if (!(f.r2 >= kFitMinR2)) {
+    f.reason = text("R^2 = %.3g is below %.2g: the profile does not have the Janssen shape", f.r2, kFitMinR2);
+  } else if (f.z0_m < f.z_from_m) {
+    f.reason = text("z0 = %.3g m is shallower than the first fitted depth %.3g m", f.z0_m, f.z_from_m);
+  } else if (f.z0_m > f.z_to_m) {
+    f.status = FitStatus::not_saturated;
+    f.reason =
+        text("not saturated within the fill: z0 > %.4g m (the deepest fitted depth; least squares %.3g m)",
+             f.z_to_m, f.z0_m);
+  } else {
+    f.status = FitStatus::determined;
+    f.reason.clear();
+  }
+}
+
 }  // namespace
+
+const char* to_string(FitStatus s) {
+  switch (s) {
+    case FitStatus::determined:
+      return "determined";
+    case FitStatus::not_saturated:
+      return "not_saturated";
+    case FitStatus::undetermined:
+      break;
+  }
+  return "undetermined";
+}
 
 JanssenFit fit_janssen(const std::vector<double>& z_m, const std::vector<double>& p_Pa, double mu_w,
                        double hydraulic_radius_m) {
   JanssenFit fit;
+  fit.reason = "no points";
   if (z_m.size() != p_Pa.size()) return fit;
   if (!(std::isfinite(mu_w) && mu_w > 0.0 && std::isfinite(hydraulic_radius_m) && hydraulic_radius_m > 0.0)) {
+    fit.reason = "mu_w or A/U is not positive";
     return fit;
   }
 
@@ -75,14 +119,22 @@ JanssenFit fit_janssen(const std::vector<double>& z_m, const std::vector<double>
       pts.push_back({z_m[i], p_Pa[i]});
       z_max = std::max(z_max, std::abs(z_m[i]));
       p_mean += p_Pa[i];
+      fit.z_from_m = pts.size() == 1 ? z_m[i] : std::min(fit.z_from_m, z_m[i]);
+      fit.z_to_m = pts.size() == 1 ? z_m[i] : std::max(fit.z_to_m, z_m[i]);
     }
   }
   fit.points = static_cast<int>(pts.size());
-  if (pts.size() < 3 || !(z_max > 0.0)) return fit;
+  if (pts.size() < 3 || !(z_max > 0.0)) {
+    assess(fit);
+    return fit;
+  }
   p_mean /= static_cast<double>(pts.size());
   double sst = 0.0;  // total sum of squares about the mean
   for (const Point& q : pts) sst += (q.p - p_mean) * (q.p - p_mean);
-  if (!(sst > 0.0)) return fit;  // flat (or all-zero) profile: nothing to fit
+  if (!(sst > 0.0)) {  // flat (or all-zero) profile: nothing to fit
+    assess(fit);
+    return fit;
+  }
 
   // Coarse scan in u = ln z0.
   const double u_lo = std::log(scan_lo * z_max), u_hi = std::log(scan_hi * z_max);
@@ -134,6 +186,7 @@ JanssenFit fit_janssen(const std::vector<double>& z_m, const std::vector<double>
   fit.p_sat_Pa = e.p_sat;
   fit.K_eff = hydraulic_radius_m / (mu_w * z0);  // z0 = R / (K mu_w)
   fit.r2 = 1.0 - e.sse / sst;
+  assess(fit);
   return fit;
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -64,21 +65,6 @@ TEST(DemCli, WritesLayersSummaryAndEnergy) {
   EXPECT_NE(pvd.find(last), std::string::npos);
 }
 
-TEST(DemCli, AnUnsettledBedStillGetsItsReferences) {
-  // One lattice layer under the rim, stopped while it falls: there is no bulk
-  // slab to measure the packing in, so the references take
-  // reference.packing_fraction (0.6) and say so.
-  const auto out = scratch_dir("dem_short");
-  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() +
-                              " --set dem.grains=9 --set dem.max_time=0.002 --set dem.settle_time=0.002",
-                          "dem_short");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
-  EXPECT_EQ(s["stop"]["reason"], "time_limit");
-  EXPECT_EQ(s["packing"]["bulk"], 0.0);
-  EXPECT_EQ(s["packing"]["references"], 0.6);
-}
-
 // dem_layers.csv as columns by name.
 std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
   std::istringstream in(csv);
@@ -93,6 +79,71 @@ std::map<std::string, std::vector<double>> read_columns(const std::string& csv) 
       cols[names[k]].push_back(std::stod(cell));
   }
   return cols;
+}
+
+TEST(DemCli, AnUnsettledBedIsMarkedInvalidAndExitsThree) {
+  // One lattice layer under the rim, stopped while it falls (issue 16: this
+  // wrote ordinary results with exit 0). The run still writes its files, for
+  // a user who wants the transient, but every file says the result is not
+  // valid, stderr warns and the exit status is 3; with --allow-unsettled, 0.
+  // There is no bulk slab to measure the packing in, so the references take
+  // reference.packing_fraction (0.6) and say so.
+  const auto out = scratch_dir("dem_short");
+  const std::string args = "dem --config " + tiny_config().string() + " --out " + out.string() +
+                           " --set dem.grains=9 --set dem.max_time=0.002 --set dem.settle_time=0.002";
+  const auto r = run_silo(args, "dem_short");
+  ASSERT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("warning: the result is not valid: did not settle by dem.max_time = 0.002 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("weight"), std::string::npos) << r.out;  // no number printed as a result
+  EXPECT_EQ(r.out.find("Janssen fit"), std::string::npos) << r.out;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_EQ(s["stop"]["reason"], "time_limit");
+  EXPECT_FALSE(s["valid"].get<bool>());
+  ASSERT_GE(s["invalid_reasons"].size(), 1u);
+  EXPECT_NE(s["invalid_reasons"][0].get<std::string>().find("did not settle"), std::string::npos);
+  EXPECT_EQ(s["packing"]["bulk"], 0.0);
+  EXPECT_EQ(s["packing"]["references"], 0.6);
+  for (const char* f : {"dem_layers.csv", "dem_energy.csv"})
+    EXPECT_EQ(slurp_file(out / f).rfind("# INVALID RESULT", 0), 0u) << f;
+  const auto allowed = run_silo(args + " --allow-unsettled", "dem_short_allowed");
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_NE(allowed.err.find("warning: the result is not valid"), std::string::npos) << allowed.err;
+  EXPECT_EQ(slurp_file(out / "dem_layers.csv").rfind("# INVALID RESULT", 0), 0u);
+}
+
+TEST(DemCli, ASettledBedIsValid) {
+  const auto out = scratch_dir("dem_valid");
+  const auto r =
+      run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string(), "dem_valid");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_TRUE(s["valid"].get<bool>()) << s["invalid_reasons"].dump();
+  EXPECT_TRUE(s["invalid_reasons"].empty());
+  EXPECT_EQ(slurp_file(out / "dem_layers.csv").rfind("layer,", 0), 0u);
+}
+
+TEST(DemCli, AFillThatStaysInTheHopperHasTheHoppersReferences) {
+  // Nine grains into a hopper 4 d deep under the 4 d square: the bed's
+  // surface settles below the transition (h_c < 0). That ended in "en1991:
+  // h_c/d_c = -0.0855 must be > 0", exit 2 and no files (issue 16): a fill
+  // below the transition is a valid state, its references are the hopper's.
+  const auto out = scratch_dir("dem_in_hopper");
+  const auto r = run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() +
+                              " --set silo.height=0.05 --set silo.hopper_height=0.024"
+                              " --set silo.hopper_outlet=0.012 --set dem.grains=9 --set dem.max_time=1.5",
+                          "dem_in_hopper");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
+  EXPECT_LT(s["packing"]["surface_height_m"].get<double>(), 0.0);
+  EXPECT_TRUE(s["references"]["en1991"].contains("vertical_wall"));
+  EXPECT_FALSE(s["references"]["en1991"].contains("slenderness"));
+  const auto cols = read_columns(slurp_file(out / "dem_layers.csv"));
+  ASSERT_FALSE(cols.at("z_m").empty());
+  double deepest = 0.0;
+  for (double p : cols.at("p_hf_en1991_Pa")) deepest = std::max(deepest, p);
+  EXPECT_GT(deepest, 0.0);  // the hopper's p_nf
 }
 
 TEST(DemCli, HopperBandsCarryTheHopperReferences) {
@@ -241,7 +292,8 @@ TEST(DemCli, BadResumeExitsTwoNamingTheCause) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--resume: no checkpoint dem_checkpoint_*.bin in"), std::string::npos) << r.err;
   r = run_silo("dem --quiet --config " + cfg + " --out " + ck.string() +
-                   " --set dem.checkpoint_every=30000 --set dem.max_time=0.31 --set dem.settle_time=0.3",
+                   " --set dem.checkpoint_every=30000 --set dem.max_time=0.31 --set dem.settle_time=0.3"
+                   " --allow-unsettled",  // only its checkpoint is wanted
                "dem_ck_short");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto file = ck / "dem_checkpoint_000000030000.bin";
@@ -312,12 +364,14 @@ TEST(DemCli, DischargeWritesItsLogAndNeedsAnOutlet) {
 }
 
 TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {
-  // configs/dem_heap.ini, shortened to 100 grains: the summary carries the
-  // insertion and the repose fit (its value is tested in test_repose.cpp).
+  // configs/dem_heap.ini, shortened to 100 grains and stopped before it
+  // settles (--allow-unsettled): the summary carries the insertion and the
+  // repose fit (its value is tested in test_repose.cpp).
   const std::string cfg = std::string(SILO_SOURCE_DIR) + "/configs/dem_heap.ini";
   const auto out = scratch_dir("dem_heap");
   auto r = run_silo("dem --quiet --config " + cfg + " --out " + out.string() +
-                        " --set dem.grains=100 --set dem.settle_time=0.3 --set dem.max_time=0.35",
+                        " --set dem.grains=100 --set dem.settle_time=0.3 --set dem.max_time=0.35"
+                        " --allow-unsettled",
                     "dem_heap");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
 
 #include "../cli/run_silo.hpp"
 
@@ -90,9 +92,57 @@ TEST(DepositCli, RunWritesEveryFileAndSameSeedSameBytes) {
       0u);
   const std::string summary = slurp_file(a / "deposit_summary.json");
   for (const char* key : {"\"grains\": 1500", "\"balance_residual\"", "\"grains_per_second\"",
-                          "\"failed_grains\"", "\"packing_fraction\"", "\"K_eff\""})
+                          "\"failed_grains\"", "\"packing_fraction\"", "\"fit\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   // EN 1991-4's h_c is the packing's equivalent surface height, not the wall's.
   const auto j = nlohmann::json::parse(summary);
   EXPECT_EQ(j["references"]["en1991"]["h_c_m"].get<double>(), j["model"]["surface_m"].get<double>());
+}
+
+namespace {
+
+std::vector<double> csv_column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream head(line);
+  int index = -1;
+  for (int i = 0; std::getline(head, cell, ','); ++i)
+    if (cell == name) index = i;
+  std::vector<double> out;
+  if (index < 0) return out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int i = 0; std::getline(row, cell, ','); ++i)
+      if (i == index) out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+}  // namespace
+
+// Issue 16: equal spheres pack at most at 0.7405; the top band used to take
+// the grains above the equivalent surface into its volume (0.82 with 3,000
+// grains, 0.907 with 20,000), and a fit with R^2 = 0.016 was printed as
+// "K_eff = 46.97". 0.75 leaves room for the ordering of a band against the
+// flat floor.
+TEST(DepositCli, NoBandPacksDenserThanSpheresCanAndNoMeaninglessFit) {
+  const auto out = silo::test::scratch_dir("dep_goda3000");
+  const auto r = run_silo("deposit --config " + std::string(SILO_SOURCE_DIR) +
+                              "/configs/goda_ebert.ini --set deposit.grains=3000 --out " + out.string(),
+                          "goda3000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto phi = csv_column(slurp_file(out / "deposit_layers.csv"), "packing_fraction");
+  ASSERT_GT(phi.size(), 3u);
+  for (std::size_t k = 0; k < phi.size(); ++k) EXPECT_LE(phi[k], 0.75) << "band " << k;
+  EXPECT_GT(phi[phi.size() / 2], 0.5);  // a real packing inside
+  const auto j = nlohmann::json::parse(slurp_file(out / "deposit_summary.json"));
+  const auto& fit = j["fit"]["p_h"];
+  if (!fit["valid"].get<bool>()) {
+    EXPECT_FALSE(fit.contains("K_eff"));
+    EXPECT_EQ(r.out.find("K_eff"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no result"), std::string::npos) << r.out;
+  } else {
+    EXPECT_GE(fit["r2"].get<double>(), 0.9);
+  }
 }

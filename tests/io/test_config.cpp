@@ -134,8 +134,13 @@ TEST(Config, ReferenceSetupIsConsistent) {
   const Config c = build_config(base());
   const auto ref = make_reference_setup(c, 0.6, UnitWeightBasis::config);
   EXPECT_DOUBLE_EQ(ref.gamma.gamma_N_m3, 8250.0);
-  EXPECT_NEAR(make_reference_setup(c, 0.7).gamma.gamma_N_m3, c.material.density_kg_m3 * gravity_m_s2 * 0.7,
-              1e-9);
+  // A model's packing gives its own unit weight beside the config's, which
+  // the references keep (issue 16: the same in every command).
+  const auto model = make_reference_setup(c, 0.7);
+  EXPECT_EQ(model.gamma.gamma_N_m3, ref.gamma.gamma_N_m3);
+  ASSERT_TRUE(model.model_gamma.has_value());
+  EXPECT_NEAR(model.model_gamma->gamma_N_m3, c.material.density_kg_m3 * gravity_m_s2 * 0.7, 1e-9);
+  EXPECT_FALSE(ref.model_gamma.has_value());
   EXPECT_NEAR(ref.janssen.K, 1 - std::sin(30 * pi / 180), 1e-12);  // Jaky by default
   EXPECT_NEAR(ref.en1991_silo.h_c_m / ref.en1991_silo.d_c_m, 24.0 / ref.en1991_silo.d_c_m, 1e-12);
   EXPECT_EQ(ref.slenderness, reference::Slenderness::slender);

@@ -202,3 +202,31 @@ TEST(References, FillHeightSetsTheSlendernessClass) {
   EXPECT_NE(col(p, "p_hf_en1991_Pa", 1), col(q, "p_hf_en1991_Pa", 1));
   EXPECT_NE(col(p, "p_he_en1991_Pa", 1), col(q, "p_he_en1991_Pa", 1));
 }
+
+// Issue 16: a DEM fill whose surface stays inside the hopper has h_c < 0
+// above the transition. That is a valid state, not bad input: every row takes
+// the hopper's loads and the vertical wall's references are absent, where
+// set_fill_height used to throw "h_c/d_c = -0.0855 must be > 0".
+TEST(References, AFillBelowTheTransitionHasOnlyHopperReferences) {
+  const Config c = build_config(hopper_silo());
+  ReferenceSetup r = make_reference_setup(c, 0.6);
+  ASSERT_NO_THROW(set_fill_height(r, -1.5));
+  EXPECT_FALSE(r.vertical_wall);
+  ASSERT_TRUE(r.hopper.has_value());
+  LayerProfile p = rows_at({0.0, 0.5, 1.0});
+  ASSERT_NO_THROW(add_reference_columns(p, r));
+  const auto& h = *r.hopper;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_TRUE(is_hopper_row(r, p.rows[i].z_m)) << i;
+    EXPECT_EQ(col(p, "p_hf_en1991_Pa", i),
+              reference::hopper_pressures(h.filling, h.x_of_depth(p.rows[i].z_m)).p_n_Pa);
+  }
+  EXPECT_GT(col(p, "p_hf_en1991_Pa", 2), 0.0);
+  const auto j = reference_summary(r);
+  EXPECT_FALSE(j.at("en1991").contains("slenderness"));
+  EXPECT_FALSE(j.at("en1991").contains("C_h"));
+  EXPECT_TRUE(j.at("en1991").contains("vertical_wall"));
+  // Set back above the transition, the vertical wall returns.
+  set_fill_height(r, 4.0);
+  EXPECT_TRUE(r.vertical_wall);
+}

@@ -106,6 +106,44 @@ TEST(JanssenFit, DegenerateInputsAreNotOk) {
   EXPECT_FALSE(fit_janssen({1.0, nan, 3.0, nan}, {1.0, 2.0, nan, 4.0}, mu_w, R).ok);  // 1 finite
 }
 
+// Issue 16: a least-squares minimum is not a result. Each of the header's
+// criteria, on a profile that fails only it.
+TEST(JanssenFit, SaysWhetherItIsDetermined) {
+  const Profile good = janssen_profile(20000.0, 4.0, 20.0, 30);
+  const JanssenFit ok = fit_janssen(good.z, good.p, mu_w, R);
+  EXPECT_TRUE(ok.determined()) << ok.reason;
+  EXPECT_TRUE(ok.reason.empty());
+  EXPECT_DOUBLE_EQ(ok.z_from_m, 0.2);
+  EXPECT_DOUBLE_EQ(ok.z_to_m, 20.0);
+
+  // z0 = 14.8 m on a 2.5 m wall (the CA on sand_rectangle): the least-squares
+  // z0 exists, but the profile has not saturated: a lower bound only.
+  const Profile shallow = janssen_profile(34000.0, 14.8, 2.5, 30);
+  const JanssenFit ns = fit_janssen(shallow.z, shallow.p, mu_w, R);
+  EXPECT_EQ(ns.status, FitStatus::not_saturated);
+  EXPECT_NE(ns.reason.find("not saturated within the fill"), std::string::npos) << ns.reason;
+  EXPECT_FALSE(ns.determined());
+
+  // Scatter with no trend (R^2 near 0, as deposit's 3,000 grains gave 0.016).
+  Profile noise;
+  for (int i = 0; i < 30; ++i) {
+    noise.z.push_back(0.01 * (i + 1));
+    noise.p.push_back(100.0 + 50.0 * std::sin(2.7 * i * i));
+  }
+  const JanssenFit un = fit_janssen(noise.z, noise.p, mu_w, R);
+  EXPECT_EQ(un.status, FitStatus::undetermined);
+  EXPECT_NE(un.reason.find("R^2"), std::string::npos) << un.reason;
+
+  // Too few points, though they lie on the curve.
+  const Profile few = janssen_profile(20000.0, 4.0, 20.0, kFitMinPoints - 1);
+  EXPECT_EQ(fit_janssen(few.z, few.p, mu_w, R).status, FitStatus::undetermined);
+
+  // A step: all of the rise before the first point.
+  const Profile step = janssen_profile(20000.0, 0.02, 20.0, 30);
+  const JanssenFit st = fit_janssen(step.z, step.p, mu_w, R);
+  EXPECT_EQ(st.status, FitStatus::undetermined) << st.z0_m << " " << st.reason;
+}
+
 TEST(JanssenFit, IsDeterministic) {
   // Same input, bit-identical output (no randomness, fixed iteration count).
   const Profile prof = janssen_profile(33750.0, 7.5, 30.0, 50, 0.01);

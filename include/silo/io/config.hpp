@@ -52,6 +52,11 @@ bool has_key(const RawConfig& raw, const std::string& key);
 // "key = value (origin)" for messages about a value that parsed but is out of range.
 std::string describe(const RawConfig& raw, const std::string& key);
 
+// The CA and the deposition model fill the prismatic part over a flat floor
+// only (DESIGN §1): a silo with a hopper is refused with exit 2, naming the
+// keys, rather than computed silently as a flat-floored box (issue 16).
+void require_flat_floor(const Config& c, const char* model);
+
 // Bulk unit weight for the Janssen reference and how it was chosen.
 struct UnitWeight {
   double gamma_N_m3 = 0.0;

@@ -37,22 +37,32 @@ struct HopperReference {
 };
 
 struct ReferenceSetup {
-  UnitWeight gamma;                  // Janssen's bulk unit weight and where it came from
+  UnitWeight gamma;  // the config's bulk unit weight and where it came from
+  // A model's own unit weight, rho_s g (its packing), where a model is
+  // compared: the Janssen columns at that weight, *_janssen_model_gamma_Pa.
+  std::optional<UnitWeight> model_gamma;
   reference::JanssenParams janssen;  // mean values: K by reference.K_rule, mu_w = tan(phi_w)
   reference::En1991Material en1991;  // characteristic basis (gamma_u, means, conversion factors)
   reference::En1991Silo en1991_silo;
   reference::Slenderness slenderness = reference::Slenderness::slender;
   reference::DischargeFactors discharge;
   std::optional<HopperReference> hopper;  // when the silo has a hopper
+  // False when the fill ends at or below the transition (a DEM fill that
+  // stays in the hopper): no vertical wall is loaded, and the references of
+  // the vertical wall (EN 1991-4 §5, its slenderness and discharge factors)
+  // are absent; every row is a hopper row.
+  bool vertical_wall = true;
 };
 
-// Where Janssen's unit weight comes from (DESIGN §2):
-//  model:  gamma = rho_s g packing_fraction, with the packing the model being
-//          compared actually has, so that reference and model carry the same
-//          weight (the default: every model command);
-//  config: material.unit_weight, else the Table E.1 mean of a named material,
-//          else rho_s g packing_fraction (`silo janssen`, `silo check`).
-// EN 1991-4 always takes gamma_u of Table E.1 where the material has a row.
+// Which unit weights the references take (DESIGN §2):
+//  config: Janssen and EN 1991-4 take material.unit_weight, else the Table
+//          E.1 mean of a named material (EN: its gamma_u), else rho_s g
+//          reference.packing_fraction: the same numbers in every command
+//          for the same config (`silo janssen` and `silo check` use only these);
+//  model:  besides, the Janssen columns at the model's own unit weight
+//          rho_s g packing_fraction (the packing the model actually has),
+//          *_janssen_model_gamma_Pa, so that a model is compared with
+//          Janssen at the weight it carries (every model command).
 enum class UnitWeightBasis { model, config };
 ReferenceSetup make_reference_setup(const Config& c, double packing_fraction,
                                     UnitWeightBasis basis = UnitWeightBasis::model);
@@ -66,14 +76,16 @@ void set_hopper_transition(ReferenceSetup& r, double transition_depth_m);
 // settles): EN 1991-4's h_c is the fill's height above the transition, not
 // the wall's, and with it the slenderness class and the discharge factors;
 // with a hopper, the transition lies h_c below the surface
-// (set_hopper_transition).
+// (set_hopper_transition). h_c <= 0 (the fill inside the hopper, or none) is
+// a valid state: vertical_wall becomes false.
 void set_fill_height(ReferenceSetup& r, double h_c_m);
 
 // A row at depth z_m (below the equivalent surface) lies in the hopper
 // (after set_hopper_transition): its columns take the hopper's values.
 bool is_hopper_row(const ReferenceSetup& r, double z_m);
 
-// Adds p_v/p_h/p_w_janssen_Pa and the EN 1991-4 columns at the rows' depths:
+// Adds p_v/p_h/p_w_janssen_Pa and the EN 1991-4 columns at the rows' depths
+// (and p_v/p_h/p_w_janssen_model_gamma_Pa with a model's unit weight):
 // p_hf (load case max p_h), p_wf (max p_w), p_vf (max p_v), p_he, p_we.
 // Rows in the hopper (set_hopper_transition) take EN 1991-4 §6 instead, each
 // column its nearest meaning: p_hf := p_nf (normal to the hopper wall),
