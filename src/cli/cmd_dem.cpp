@@ -108,9 +108,10 @@ nlohmann::json discharge_json(const dem::FillState& st, const io::Config& c, dou
 
 // A settled bed's wall and floor forces carry its weight to within the
 // window's residual motion: the stop test asks for an unbalanced-force ratio
-// below 1 % (dem.settle_unbalanced), and a bed that passes it balances to
-// well under 1 % (the shipped fills: 1e-4-3e-3). A larger balance error
-// means grains still falling or bouncing in the window.
+// below 1 % (dem.settle_unbalanced), and a bed that passes it balances far
+// better (measured: 5.5e-5 for configs/goda_ebert.ini's 2,000 grains, 3e-4
+// for the dem_heap.ini heap). A larger balance error means grains still
+// falling or bouncing in the window.
 constexpr double kBalanceTolerance = 0.02;
 
 // The reasons a finished fill is not a result (issue 16).

@@ -121,7 +121,10 @@ TEST(DemCli, ASettledBedIsValid) {
   const auto s = nlohmann::json::parse(slurp_file(out / "dem_summary.json"));
   EXPECT_TRUE(s["valid"].get<bool>()) << s["invalid_reasons"].dump();
   EXPECT_TRUE(s["invalid_reasons"].empty());
-  EXPECT_EQ(slurp_file(out / "dem_layers.csv").rfind("layer,", 0), 0u);
+  const std::string csv = slurp_file(out / "dem_layers.csv");
+  EXPECT_EQ(csv.rfind("layer,", 0), 0u);
+  // Equal spheres pack at most at 0.7405 (0.75: a band's ordering at the floor).
+  for (double phi : read_columns(csv).at("packing")) EXPECT_LE(phi, 0.75);
 }
 
 TEST(DemCli, AFillThatStaysInTheHopperHasTheHoppersReferences) {
