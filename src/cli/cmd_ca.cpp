@@ -43,7 +43,7 @@ Prepared prepare(const CommonOptions& opts, bool ensemble) {
   }
   io::ensure_output_dir(opts.out_dir);
   ca::Lattice lat(c.silo.section, s.lattice);
-  const double packing = io::lattice_packing(lat);
+  const double packing = io::carried_packing(c, lat, s.params);
   io::ReferenceSetup ref = io::make_reference_setup(c, packing);
   return Prepared{std::move(c), s, std::move(lat), packing, ref, seconds_since(t0)};
 }
@@ -80,6 +80,8 @@ nlohmann::json common_summary(const char* command, const Prepared& p) {
              {"wall", p.setup.lattice.wall == ca::WallMode::grains ? "grains" : "smooth"},
              {"surface", p.setup.params.surface == ca::Surface::flat ? "flat" : "heap"},
              {"periodic", p.setup.lattice.periodic},
+             {"lattice_mu", p.setup.lattice.mu},
+             {"lattice_mu_w", p.setup.lattice.mu_w},
              {"layers", p.setup.params.layers},
              {"layer_spacing_m", p.lattice.h()},
              {"sites_per_layer",

@@ -4,8 +4,22 @@
 #include <sstream>
 
 #include "silo/common/error.hpp"
+#include "silo/common/vec.hpp"
 
 namespace silo::io {
+namespace {
+
+// The lattice's friction coefficients are the material's unless the config
+// gives the automaton its own (calibrated, docs/calibration.md): tan of the
+// angle in degrees, in [0, 89].
+double lattice_friction(const RawConfig& raw, const char* key, double material_mu) {
+  if (!has_key(raw, key)) return material_mu;
+  const double deg = read_double(raw, key, 0.0);
+  if (!(deg >= 0.0 && deg <= 89.0)) throw InputError(describe(raw, key) + ": must be in [0, 89] degrees");
+  return std::tan(deg_to_rad(deg));
+}
+
+}  // namespace
 
 CaSetup read_ca_setup(const Config& c) {
   const RawConfig& raw = c.raw;
@@ -24,16 +38,16 @@ CaSetup read_ca_setup(const Config& c) {
     throw InputError(describe(raw, "ca.wall") + ": expected grains or smooth");
   s.lattice.wall = wall == "grains" ? ca::WallMode::grains : ca::WallMode::smooth;
   s.lattice.grain_diameter_m = c.material.grain_diameter_m;
-  s.lattice.mu = c.material.mu();
-  s.lattice.mu_w = c.material.mu_w();
+  s.lattice.mu = lattice_friction(raw, "ca.friction_angle", c.material.mu());
+  s.lattice.mu_w = lattice_friction(raw, "ca.wall_friction_angle", c.material.mu_w());
   s.lattice.periodic = read_bool(raw, "ca.periodic", false);
   if (s.lattice.periodic && c.shape != "rectangle" && c.shape != "square")
     throw InputError(describe(raw, "ca.periodic") + ": only for silo.shape = rectangle or square");
-  if (s.lattice.wall == ca::WallMode::smooth &&
-      c.material.wall_friction_angle_deg > c.material.friction_angle_deg)
-    throw InputError(describe(raw, "material.wall_friction_angle") +
-                     ": above material.friction_angle; a smooth wall rougher than the solid would shear the "
-                     "solid, not the wall (use ca.wall = grains)");
+  if (s.lattice.wall == ca::WallMode::smooth && s.lattice.mu_w > s.lattice.mu)
+    throw InputError(describe(raw, has_key(raw, "ca.wall_friction_angle") ? "ca.wall_friction_angle"
+                                                                          : "material.wall_friction_angle") +
+                     ": above the lattice's friction angle; a smooth wall rougher than the solid would shear "
+                     "the solid, not the wall (use ca.wall = grains)");
   if (s.params.rule == ca::Rule::qmodel && s.lattice.wall == ca::WallMode::smooth)
     throw InputError(describe(raw, "ca.rule") + ": the scalar q-model needs ca.wall = grains");
   const std::string surface = read_word(raw, "ca.surface", "flat");
@@ -100,6 +114,17 @@ double lattice_packing(const ca::Lattice& lattice) {
       static_cast<double>(lattice.material_sites(0) + lattice.material_sites(1) + lattice.material_sites(2)) /
       3.0;
   return grains * (3.14159265358979323846 * d * d * d / 6.0) / (lattice.area_m2() * lattice.h());
+}
+
+double carried_packing(const Config& c, const ca::Lattice& lattice, ca::CaParams& params) {
+  const double own = lattice_packing(lattice);
+  if (!has_key(c.raw, "ca.packing_fraction")) return own;
+  const double phi = read_double(c.raw, "ca.packing_fraction", own);
+  if (!(phi > 0.0 && phi <= 0.7405))
+    throw InputError(describe(c.raw, "ca.packing_fraction") +
+                     ": must be in (0, 0.7405] (0.7405 = densest sphere packing)");
+  params.grain_weight_N *= phi / own;
+  return phi;
 }
 
 }  // namespace silo::io

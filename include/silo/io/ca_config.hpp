@@ -30,4 +30,12 @@ EnsembleSetup read_ensemble_setup(const Config& c);
 // three phases per layer volume A h (0.7405 for an unbounded FCC lattice).
 double lattice_packing(const ca::Lattice& lattice);
 
+// The solid fraction whose weight the automaton carries: the lattice's own,
+// or ca.packing_fraction (a calibration's: the DEM's bulk packing), in
+// which case every grain's weight is scaled by it / the lattice's. The
+// automaton is linear in its loads (every split rule is homogeneous of
+// degree one in F), so this scales every pressure and keeps every
+// equilibrium exact. Throws InputError for a value outside (0, 0.7405].
+double carried_packing(const Config& c, const ca::Lattice& lattice, ca::CaParams& params);
+
 }  // namespace silo::io
