@@ -40,6 +40,7 @@ add_subdirectory(src/deposit)
 add_subdirectory(src/reference)
 add_subdirectory(src/ca)
 add_subdirectory(src/dem)
+add_subdirectory(src/calibrate)
 add_subdirectory(src/io)
 add_subdirectory(src/cli)
 

@@ -1,0 +1,93 @@
+#pragma once
+// The lattice automaton calibrated against a reference wall-load profile
+// (issue 17; docs/calibration.md). The CA on a rough wall of grains cannot
+// carry the DEM's wall friction (its wall contacts point 35 deg off the
+// vertical, so p_w/p_h >= sqrt 2), so the calibrated CA takes the smooth wall
+// and the `random` rule, and fits the two parameters that have no measured
+// counterpart in the lattice:
+//   - the lattice's friction angle (ca.friction_angle), which sets how far a
+//     load leans off the vertical and so the lateral ratio K = p_h/p_v;
+//   - the smooth wall's friction angle (ca.wall_friction_angle), which sets
+//     the friction the wall mobilises, p_w/p_h.
+// The two act nearly independently (docs/calibration.md's scan), so a
+// coarse grid and a compass search find the pair deterministically.
+//
+// Misfit of a model profile against the target, per quantity q = p_h, p_w:
+//   e_q = sqrt(mean_bands (q_model(z) - q_target(z))^2) / max_bands q_target,
+// the model interpolated linearly at the target's band depths (bands beyond
+// the model's deepest layer are left out, and counted); combined
+// e = sqrt((e_h^2 + e_w^2) / 2).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "silo/ca/automaton.hpp"
+#include "silo/ca/lattice.hpp"
+#include "silo/geometry/silo_section.hpp"
+
+namespace silo::calibrate {
+
+// Wall loads against depth below the equivalent surface (m, Pa).
+struct WallProfile {
+  std::vector<double> z_m, p_h_Pa, p_w_Pa;
+};
+
+struct Misfit {
+  double p_h = 0.0, p_w = 0.0, combined = 0.0;
+  int bands = 0;  // target bands compared
+};
+Misfit misfit(const WallProfile& target, const WallProfile& model);
+
+struct Knobs {
+  double friction_angle_deg = 0.0;
+  double wall_friction_angle_deg = 0.0;
+};
+
+// The search box; the smooth wall also needs wall <= friction (a wall
+// rougher than the solid would shear the solid).
+struct Bounds {
+  double friction_lo_deg = 2.0, friction_hi_deg = 70.0;
+  double wall_lo_deg = 0.0, wall_hi_deg = 60.0;
+};
+
+// The automaton to calibrate: section, lattice options (wall = smooth is
+// set by the calibration) and parameters (rule = random, layers, grain
+// weight already scaled to the carried packing), and the ensemble whose mean
+// profile is fitted.
+struct CaModel {
+  const geometry::SiloSection* section = nullptr;
+  ca::LatticeOptions lattice;
+  ca::CaParams params;
+  int runs = 32;
+  std::uint64_t seed0 = 1;
+  int threads = 1;
+};
+
+// The ensemble-mean wall profile of the model with the given knobs.
+WallProfile run_model(const CaModel& model, const Knobs& knobs);
+
+struct Evaluation {
+  Knobs knobs;
+  Misfit misfit;
+};
+
+struct Calibration {
+  Knobs knobs;
+  Misfit misfit;
+  std::vector<Evaluation> trace;  // every evaluation, in order
+  bool at_bound = false;          // the optimum lies on the search box's edge: widen it or distrust it
+  double step_deg = 0.0;          // the compass step at the end (the knobs' resolution)
+};
+
+// Grid of 12 x 10 points over the box, then a compass search from the best
+// point with steps halved down to `resolution_deg`. Deterministic: the same
+// inputs give the same knobs.
+Calibration calibrate(const CaModel& model, const WallProfile& target, const Bounds& bounds = {},
+                      double resolution_deg = 0.05);
+
+// The same search over any evaluator (for tests and other models).
+Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const Bounds& bounds,
+                      double resolution_deg);
+
+}  // namespace silo::calibrate

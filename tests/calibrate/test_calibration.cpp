@@ -1,0 +1,82 @@
+// The calibration of the automaton against a reference profile: the misfit
+// measure on profiles of known difference, and recovery of the knobs a
+// target profile was made with.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "silo/calibrate/calibration.hpp"
+#include "silo/geometry/shapes.hpp"
+
+namespace silo::calibrate {
+namespace {
+
+TEST(Misfit, IsTheRmsRelativeToTheTargetsMaximum) {
+  const WallProfile target{{0.1, 0.2, 0.3, 0.4}, {10, 20, 30, 40}, {1, 2, 3, 4}};
+  WallProfile model = target;
+  EXPECT_EQ(misfit(target, model).combined, 0.0);
+  for (double& p : model.p_h_Pa) p *= 1.1;  // 10 % of each band: RMS = 0.1 sqrt(mean p^2) / 40
+  const Misfit m = misfit(target, model);
+  EXPECT_NEAR(m.p_h, 0.1 * std::sqrt((100 + 400 + 900 + 1600) / 4.0) / 40.0, 1e-12);
+  EXPECT_EQ(m.p_w, 0.0);
+  EXPECT_NEAR(m.combined, m.p_h / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(m.bands, 4);
+  // The model interpolated at the target's depths; bands beyond the model left out.
+  const WallProfile coarse{{0.0, 0.3}, {0.0, 30.0}, {0.0, 3.0}};
+  const Misfit c = misfit(target, coarse);
+  EXPECT_EQ(c.bands, 3);
+  EXPECT_NEAR(c.p_h, 0.0, 1e-12);  // 10 z: linear, exact at 0.1, 0.2, 0.3
+}
+
+// An evaluator with a known optimum: the search finds it to its resolution.
+TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
+  auto bowl = [](const Knobs& k) {
+    Misfit m;
+    m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0;
+    m.p_w = std::abs(k.wall_friction_angle_deg - 12.6) / 50.0;
+    m.combined = std::sqrt(0.5 * (m.p_h * m.p_h + m.p_w * m.p_w));
+    return m;
+  };
+  const Calibration c = calibrate(bowl, Bounds{}, 0.01);
+  EXPECT_NEAR(c.knobs.friction_angle_deg, 37.3, 0.02);
+  EXPECT_NEAR(c.knobs.wall_friction_angle_deg, 12.6, 0.02);
+  EXPECT_FALSE(c.at_bound);
+  // The same inputs, the same answer.
+  const Calibration again = calibrate(bowl, Bounds{}, 0.01);
+  EXPECT_EQ(again.knobs.friction_angle_deg, c.knobs.friction_angle_deg);
+  EXPECT_EQ(again.trace.size(), c.trace.size());
+}
+
+// A target made with known knobs (the ensemble of the same seeds, so the
+// misfit at those knobs is exactly zero): the calibration recovers them.
+// The misfit is flat within the ensemble's noise near its minimum, so the
+// recovered knobs may sit a little off; 1 degree is a small fraction of the
+// range over which K and p_w/p_h change (docs/calibration.md).
+TEST(Calibrate, RecoversTheKnobsATargetWasMadeWith) {
+  const geometry::SiloSection section = geometry::make_square(0.1);
+  CaModel model;
+  model.section = &section;
+  model.lattice.grain_diameter_m = 0.006;
+  model.params.layers = 50;
+  model.params.grain_weight_N = 1150 * 9.81 * M_PI * 0.006 * 0.006 * 0.006 / 6;
+  model.runs = 8;
+  const Knobs truth{38.0, 14.0};
+  const WallProfile target = run_model(model, truth);
+  ASSERT_EQ(target.z_m.size(), 50u);
+  EXPECT_EQ(misfit(target, run_model(model, truth)).combined, 0.0);
+  const Calibration c = calibrate(model, target, Bounds{}, 0.1);
+  EXPECT_NEAR(c.knobs.friction_angle_deg, truth.friction_angle_deg, 1.0);
+  EXPECT_NEAR(c.knobs.wall_friction_angle_deg, truth.wall_friction_angle_deg, 1.0);
+  // Away from the exact knobs the eight runs' draws land differently: a
+  // profile scatters by some 2 % between neighbouring knobs.
+  EXPECT_LT(c.misfit.combined, 0.04);
+  EXPECT_FALSE(c.at_bound);
+  std::printf("recovered %.3f / %.3f deg (made with %.1f / %.1f), misfit %.4f, %zu evaluations\n",
+              c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, truth.friction_angle_deg,
+              truth.wall_friction_angle_deg, c.misfit.combined, c.trace.size());
+}
+
+}  // namespace
+}  // namespace silo::calibrate
