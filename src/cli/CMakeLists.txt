@@ -8,8 +8,9 @@ add_executable(silo
   cmd_ca.cpp
   cmd_dem.cpp
   dem_outputs.cpp
-  cmd_deposit.cpp)
-target_link_libraries(silo PRIVATE silo::io Boost::program_options silo_warnings)
+  cmd_deposit.cpp
+  cmd_calibrate.cpp)
+target_link_libraries(silo PRIVATE silo::io silo::calibrate Boost::program_options silo_warnings)
 target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"
   SILO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # The binary sits at build/<type>/bin/silo, where README and tools/ expect it.

@@ -54,5 +54,6 @@ int run_ca(const CommonOptions& opts);
 int run_ensemble(const CommonOptions& opts);
 int run_dem(const CommonOptions& opts);
 int run_deposit(const CommonOptions& opts);
+int run_calibrate(const CommonOptions& opts);
 
 }  // namespace silo::cli

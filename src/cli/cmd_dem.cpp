@@ -13,6 +13,7 @@
 
 #include "cli.hpp"
 #include "dem_outputs.hpp"
+#include "dem_run.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
 #include "silo/dem/discharge.hpp"
@@ -144,9 +145,8 @@ io::Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, do
 
 }  // namespace
 
-int run_dem(const CommonOptions& opts) {
+DemRun run_dem_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
-  const io::Config c = load_config(opts);
   const dem::DemParams p = io::read_dem_params(c);
   io::ensure_output_dir(opts.out_dir);
   if (opts.threads) omp_set_num_threads(*opts.threads);
@@ -342,7 +342,11 @@ int run_dem(const CommonOptions& opts) {
                 p.discharge_at_s ? ", dem_discharge.csv" : "",
                 vtk.frames() ? ", dem_grains.pvd + dem_grains_*.vtp" : "");
   }
-  return finish(opts, validity);
+  return DemRun{std::move(profile), std::move(s), validity, fit};
+}
+
+int run_dem(const CommonOptions& opts) {
+  return finish(opts, run_dem_files(opts, load_config(opts)).validity);
 }
 
 }  // namespace silo::cli

@@ -1,0 +1,240 @@
+// `silo calibrate`: the lattice automaton fitted to the DEM of the same silo
+// and material (issue 17; docs/calibration.md). Writes calibration.ini (a
+// config fragment of [ca] keys with a header comment saying what it was
+// fitted on and how well) and calibration.json (the fit's report).
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "dem_run.hpp"
+#include "report.hpp"
+#include "silo/calibrate/calibration.hpp"
+#include "silo/common/error.hpp"
+#include "silo/io/ca_config.hpp"
+#include "silo/io/output.hpp"
+
+namespace silo::cli {
+namespace {
+
+// The reference: its vertical-wall bands (the hopper's, if any, are not the
+// CA's), the Janssen and EN 1991-4 columns at the same depths, and the bed.
+struct Reference {
+  calibrate::WallProfile wall, janssen, en1991;
+  double packing = 0.0;    // bulk solid fraction of the settled bed
+  double surface_m = 0.0;  // fill height above the floor
+  io::Validity validity;
+  std::string source;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in) throw InputError("calibrate.dem_run: cannot read " + p.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// dem_layers.csv as named columns; '#' lines (an invalid run's mark) skipped.
+std::map<std::string, std::vector<double>> csv_columns(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line, cell;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    if (names.empty()) {
+      while (std::getline(row, cell, ',')) names.push_back(cell);
+      continue;
+    }
+    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k) {
+      try {
+        cols[names[k]].push_back(std::stod(cell));
+      } catch (const std::exception&) {
+        throw InputError(origin + ": column " + names[k] + ": '" + cell + "' is not a number");
+      }
+    }
+  }
+  for (const char* need : {"z_m", "p_h_Pa", "p_w_Pa", "p_h_janssen_model_gamma_Pa",
+                           "p_w_janssen_model_gamma_Pa", "p_hf_en1991_Pa", "p_wf_en1991_Pa"})
+    if (!cols.count(need) || cols[need].size() != cols["z_m"].size())
+      throw InputError(origin + ": no complete column " + need + " (a dem_layers.csv of silo dem?)");
+  return cols;
+}
+
+Reference reference_from(const LayerProfile& /*unused*/, const std::string& csv, const nlohmann::json& s,
+                         const std::string& origin) {
+  Reference r;
+  r.source = origin;
+  const auto cols = csv_columns(csv, origin);
+  try {
+    r.packing = s.at("packing").at("bulk").get<double>();
+    r.surface_m = s.at("packing").at("surface_height_m").get<double>();
+    for (const auto& why : s.at("invalid_reasons")) r.validity.reasons.push_back(why.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": dem_summary.json lacks " + e.what());
+  }
+  const double transition = s["references"].contains("hopper")
+                                ? s["references"]["hopper"]["transition_depth_m"].get<double>()
+                                : 1e300;
+  const auto& z = cols.at("z_m");
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (z[i] < 0.0 || z[i] > transition) continue;  // above the surface, or in the hopper
+    auto add = [&](calibrate::WallProfile& w, const char* h, const char* v) {
+      w.z_m.push_back(z[i]);
+      w.p_h_Pa.push_back(cols.at(h)[i]);
+      w.p_w_Pa.push_back(cols.at(v)[i]);
+    };
+    add(r.wall, "p_h_Pa", "p_w_Pa");
+    add(r.janssen, "p_h_janssen_model_gamma_Pa", "p_w_janssen_model_gamma_Pa");
+    add(r.en1991, "p_hf_en1991_Pa", "p_wf_en1991_Pa");
+  }
+  if (!(r.packing > 0.0 && r.packing <= 0.7405))
+    r.validity.reasons.push_back("the DEM bed has no bulk packing to carry (" + std::to_string(r.packing) +
+                                 ")");
+  if (r.wall.z_m.size() < 3)
+    r.validity.reasons.push_back("the DEM profile has " + std::to_string(r.wall.z_m.size()) +
+                                 " vertical-wall bands; at least 3 are needed");
+  return r;
+}
+
+// calibrate.dem_run = DIR: an earlier `silo dem` run of the same silo;
+// otherwise the DEM runs now, into --out/dem.
+Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
+  if (io::has_key(c.raw, "calibrate.dem_run")) {
+    const std::filesystem::path dir = io::read_word(c.raw, "calibrate.dem_run", "");
+    const std::string origin = io::describe(c.raw, "calibrate.dem_run");
+    nlohmann::json s;
+    try {
+      s = nlohmann::json::parse(slurp(dir / "dem_summary.json"));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(origin + ": dem_summary.json: " + e.what());
+    }
+    return reference_from({}, slurp(dir / "dem_layers.csv"), s, origin + " " + dir.string());
+  }
+  CommonOptions dem_opts = opts;
+  dem_opts.out_dir = opts.out_dir / "dem";
+  dem_opts.resume = false;
+  const DemRun run = run_dem_files(dem_opts, c);
+  return reference_from(run.profile, slurp(dem_opts.out_dir / "dem_layers.csv"), run.summary,
+                        "the DEM run in " + dem_opts.out_dir.string());
+}
+
+nlohmann::json misfit_json(const calibrate::Misfit& m) {
+  return {{"p_h", m.p_h}, {"p_w", m.p_w}, {"combined", m.combined}, {"bands", m.bands}};
+}
+
+std::string fragment(const io::Config& c, const Reference& ref, const calibrate::Calibration& fit,
+                     const calibrate::CaModel& model) {
+  char buf[1024];
+  std::string s = "# silo calibrate: the lattice automaton fitted to the DEM (docs/calibration.md)\n";
+  std::snprintf(buf, sizeof buf,
+                "# silo: %s, A = %.6g m^2, U = %.6g m, A/U = %.6g m, fill %.6g m (config %s)\n"
+                "# material: d = %.6g m, rho_s = %.6g kg/m^3, phi = %.6g deg, phi_w = %.6g deg\n"
+                "# reference: %s, bulk packing %.4f\n"
+                "# fit: RMS misfit relative to the DEM's maximum p_h %.4f, p_w %.4f over %d bands; "
+                "CA ensemble of %d runs from seed %llu\n",
+                c.shape.c_str(), c.silo.section.area_m2(), c.silo.section.perimeter_m(),
+                c.silo.section.hydraulic_radius_m(), ref.surface_m, c.raw.file.c_str(),
+                c.material.grain_diameter_m, c.material.density_kg_m3, c.material.friction_angle_deg,
+                c.material.wall_friction_angle_deg, ref.source.c_str(), ref.packing, fit.misfit.p_h,
+                fit.misfit.p_w, fit.misfit.bands, model.runs, static_cast<unsigned long long>(model.seed0));
+  s += buf;
+  std::snprintf(buf, sizeof buf,
+                "[ca]\nrule = random\nwall = smooth\nfriction_angle = %.4f\nwall_friction_angle = %.4f\n"
+                "packing_fraction = %.6g\n",
+                fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, ref.packing);
+  return s + buf;
+}
+
+}  // namespace
+
+int run_calibrate(const CommonOptions& opts) {
+  const auto t0 = Clock::now();
+  const io::Config c = load_config(opts);
+  io::require_flat_floor(c, "the calibrated lattice automaton");
+  io::CaSetup setup = io::read_ca_setup(c);
+  const int runs = io::read_int(c.raw, "calibrate.runs", 32);
+  if (runs < 2 || runs > 100000)
+    throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
+  const double resolution = io::read_double(c.raw, "calibrate.resolution", 0.05);
+  if (!(resolution >= 1e-3 && resolution <= 5.0))
+    throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
+  io::ensure_output_dir(opts.out_dir);
+
+  const Reference ref = dem_reference(opts, c);
+  nlohmann::json s =
+      summary_header("calibrate", c, io::make_reference_setup(c, c.reference.packing_fraction));
+  s["reference"] = {{"source", ref.source},
+                    {"packing", ref.packing},
+                    {"surface_height_m", ref.surface_m},
+                    {"bands", ref.wall.z_m.size()}};
+  io::Validity validity;
+  for (const auto& why : ref.validity.reasons) validity.reasons.push_back("the DEM reference: " + why);
+  if (!validity.valid()) {  // no fit on a reference that is not one
+    validity.add_to(s);
+    io::write_json_atomic(opts.out_dir / "calibration.json", s);
+    return finish(opts, validity);
+  }
+
+  // The CA fills to the DEM's height and carries the DEM bed's weight.
+  calibrate::CaModel model;
+  model.section = &c.silo.section;
+  model.lattice = setup.lattice;
+  model.params = setup.params;
+  const ca::Lattice probe(c.silo.section, setup.lattice);
+  model.params.layers = std::max(1, static_cast<int>(std::lround(ref.surface_m / probe.h())));
+  model.params.grain_weight_N *= ref.packing / io::lattice_packing(probe);
+  model.runs = runs;
+  model.seed0 = opts.seed.value_or(1);
+  model.threads = opts.threads.value_or(1);
+  const auto t_fit = Clock::now();
+  const calibrate::Calibration fit = calibrate::calibrate(model, ref.wall, calibrate::Bounds{}, resolution);
+  const double fit_s = seconds_since(t_fit);
+  validity.require(!fit.at_bound, "the best knobs lie on the search box's edge: the fit is not determined");
+
+  s["knobs"] = {{"friction_angle_deg", fit.knobs.friction_angle_deg},
+                {"wall_friction_angle_deg", fit.knobs.wall_friction_angle_deg},
+                {"packing_fraction", ref.packing},
+                {"resolution_deg", fit.step_deg}};
+  s["misfit"] = {
+      {"calibrated_ca", misfit_json(fit.misfit)},
+      {"janssen", misfit_json(calibrate::misfit(ref.wall, ref.janssen))},
+      {"en1991_filling", misfit_json(calibrate::misfit(ref.wall, ref.en1991))},
+      {"rule", "RMS over the DEM's vertical-wall bands of (model - DEM), relative to the DEM's maximum"}};
+  nlohmann::json trace = nlohmann::json::array();
+  for (const auto& e : fit.trace)
+    trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.misfit.combined});
+  s["trace"] = {{"columns", {"friction_angle_deg", "wall_friction_angle_deg", "misfit"}}, {"rows", trace}};
+  s["ca"] = {{"rule", "random"},
+             {"wall", "smooth"},
+             {"runs", runs},
+             {"seed0", model.seed0},
+             {"layers", model.params.layers}};
+  s["fit_s"] = fit_s;
+  s["elapsed_s"] = seconds_since(t0);
+  validity.add_to(s);
+  if (validity.valid()) io::write_file_atomic(opts.out_dir / "calibration.ini", fragment(c, ref, fit, model));
+  io::write_json_atomic(opts.out_dir / "calibration.json", s);
+  if (!opts.quiet) {
+    std::printf("calibrate: %zu evaluations in %.3g s (CA ensembles of %d runs)\n", fit.trace.size(), fit_s,
+                runs);
+    if (validity.valid())
+      std::printf("calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, packing %.4f\n",
+                  fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, ref.packing);
+    std::printf(
+        "misfit against the DEM (p_h / p_w): calibrated CA %.3f / %.3f, Janssen %.3f / %.3f, EN 1991-4 "
+        "%.3f / %.3f\n",
+        fit.misfit.p_h, fit.misfit.p_w, s["misfit"]["janssen"]["p_h"].get<double>(),
+        s["misfit"]["janssen"]["p_w"].get<double>(), s["misfit"]["en1991_filling"]["p_h"].get<double>(),
+        s["misfit"]["en1991_filling"]["p_w"].get<double>());
+    std::printf("wrote %s/%scalibration.json\n", opts.out_dir.c_str(),
+                validity.valid() ? "calibration.ini, " : "");
+  }
+  return finish(opts, validity);
+}
+
+}  // namespace silo::cli
