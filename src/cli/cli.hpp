@@ -42,8 +42,12 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
 // messages) and applies --set overrides. Throws InputError.
 io::RawConfig read_raw_config(const CommonOptions& opts);
 
-// read_raw_config + io::build_config.
+// read_raw_config + io::build_config; warns of values outside their
+// plausible ranges (io::range_warnings), once per run, whatever --quiet says.
 io::Config load_config(const CommonOptions& opts);
+
+// "silo COMMAND: warning: MESSAGE" on stderr.
+void warn(const CommonOptions& opts, const std::string& message);
 
 void print_main_help();
 

@@ -11,6 +11,7 @@
 
 #include "cli.hpp"
 #include "silo/common/error.hpp"
+#include "silo/io/input_ranges.hpp"
 #include "silo/io/raw_config.hpp"
 
 namespace po = boost::program_options;
@@ -93,7 +94,15 @@ io::RawConfig read_raw_config(const CommonOptions& opts) {
   return raw;
 }
 
-io::Config load_config(const CommonOptions& opts) { return io::build_config(read_raw_config(opts)); }
+void warn(const CommonOptions& opts, const std::string& message) {
+  std::cerr << "silo " << opts.command << ": warning: " << message << "\n";
+}
+
+io::Config load_config(const CommonOptions& opts) {
+  io::Config c = io::build_config(read_raw_config(opts));
+  for (const auto& w : io::range_warnings(c)) warn(opts, w);
+  return c;
+}
 
 std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, char** argv) {
   CommonOptions o;

@@ -2,6 +2,7 @@ add_library(silo_io
   config_keys.cpp
   config_readers.cpp
   config.cpp
+  input_ranges.cpp
   output.cpp
   checkpoint.cpp
   vtk.cpp

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "silo/common/error.hpp"
 #include "silo/common/vec.hpp"
@@ -13,23 +15,64 @@
 namespace silo::io {
 namespace {
 
+// Optimal-string-alignment distance: Levenshtein plus the swap of two
+// neighbours, the commonest typing slip (diamter, heigth).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// "did you mean X?" for the candidate nearest `word`, if near enough to be a
+// slip rather than another word: within 2 edits or a third of `length`.
+std::string nearest_hint(const std::string& word, std::size_t length,
+                         const std::vector<std::string>& candidates, const std::string& open = "",
+                         const std::string& close = "") {
+  const std::string* best = nullptr;
+  std::size_t best_d = std::max<std::size_t>(2, length / 3) + 1;
+  for (const auto& c : candidates)
+    if (const std::size_t d = edit_distance(word, c); d < best_d) best = &c, best_d = d;
+  return best ? "did you mean " + open + *best + close + "?" : "";
+}
+
+// A key known in another section ("[silo] grain_diameter"), else the nearest key.
+std::string key_hint(const std::string& key, const std::vector<std::string>& keys) {
+  const std::string name = key.substr(key.find('.'));
+  for (const auto& k : keys)
+    if (k.size() > name.size() && k.compare(k.size() - name.size(), name.size(), name) == 0)
+      return "did you mean " + k + "?";
+  return nearest_hint(key, name.size() - 1, keys);
+}
+
+// "; HINT " or "; " before the list of what is known.
+std::string with_hint(const std::string& hint) { return hint.empty() ? "; " : "; " + hint + " "; }
+
 void check_known_keys(const RawConfig& raw) {
-  const auto& keys = known_keys();
+  std::vector<std::string> keys;
+  for (const auto& k : known_keys()) keys.emplace_back(k.key);
   const auto sections = known_sections();
   for (const auto& [key, v] : raw.values) {
-    const bool known = std::any_of(keys.begin(), keys.end(), [&](const KeyInfo& k) { return key == k.key; });
-    if (known) continue;
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
     const std::string section = key.substr(0, key.find('.'));
     if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
       std::string list;
       for (const auto& s : sections) list += (list.empty() ? "" : ", ") + s;
-      throw InputError("unknown section [" + section + "] (" + v.origin + "); sections are: " + list);
+      throw InputError("unknown section [" + section + "] (" + v.origin + ")" +
+                       with_hint(nearest_hint(section, section.size(), sections, "[", "]")) +
+                       "sections are: " + list);
     }
     std::string list;
     for (const auto& k : keys)
-      if (std::string(k.key).rfind(section + ".", 0) == 0)
-        list += (list.empty() ? "" : ", ") + std::string(k.key).substr(section.size() + 1);
-    throw InputError("unknown key " + key + " (" + v.origin + "); [" + section + "] keys are: " + list);
+      if (k.rfind(section + ".", 0) == 0) list += (list.empty() ? "" : ", ") + k.substr(section.size() + 1);
+    throw InputError("unknown key " + key + " (" + v.origin + ")" + with_hint(key_hint(key, keys)) + "[" +
+                     section + "] keys are: " + list);
   }
 }
 
@@ -189,7 +232,8 @@ Config build_config(const RawConfig& raw) {
   const double d_c = silo.section.inscribed_diameter_m();
   if (mat.grain_diameter_m >= d_c)
     throw InputError(describe(raw, "material.grain_diameter") +
-                     ": a grain larger than the section (d_c = " + std::to_string(d_c) + " m)");
+                     ": a grain larger than the section (d_c = " + std::to_string(d_c) +
+                     " m, its largest inscribed circle): not one grain fits across, no model applies");
   ReferenceConfig ref;
   ref.K_rule = reference::parse_k_rule(read_word(raw, "reference.K_rule", "jaky"));
   if (ref.K_rule == reference::KRule::given && !mat.K)

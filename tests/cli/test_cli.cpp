@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "run_silo.hpp"
@@ -19,13 +20,15 @@ grain_diameter = 0.005
 )";
 }
 
-// Every shipped config must load and validate.
+// Every shipped config must load and validate, with every value in its
+// plausible range (no warning).
 TEST(Cli, EveryShippedConfigPassesCheck) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(fs::path(SILO_SOURCE_DIR) / "configs")) {
     if (e.path().extension() != ".ini") continue;
     const auto r = run_silo("check --config " + e.path().string(), "check");
     EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.err;
+    EXPECT_EQ(r.err, "") << e.path();
     EXPECT_NE(r.out.find("valid"), std::string::npos) << r.out;
     ++n;
   }
@@ -101,6 +104,17 @@ TEST(Cli, BadInputsExitTwoNamingTheCulprit) {
       {"bad_option", good, "--frobnicate", "frobnicate"},
       {"bad_threads", good, "--threads 0", "--threads"},
       {"angle", good, "--set material.friction_angle=90", "material.friction_angle"},
+      {"negative_angle", good, "--set material.wall_friction_angle=-10",
+       "material.wall_friction_angle = -10"},
+      {"grain_wider_than_section", good, "--set material.grain_diameter=7",
+       "material.grain_diameter = 7 (--set): a grain larger than the section (d_c = "},
+      {"grain_reason", good, "--set material.grain_diameter=7", "not one grain fits across"},
+      {"misspelt_key", "[silo]\nshape = circle\ndiamter = 6\nheight = 24\n[material]\nname = wheat\n", "",
+       "misspelt_key.ini:3); did you mean silo.diameter? [silo] keys are: shape, diameter"},
+      {"misspelt_set", good, "--set material.grain_diametre=0.004", "did you mean material.grain_diameter?"},
+      {"misspelt_section", good + "[sillo]\nshape = circle\n", "", "unknown section [sillo]"},
+      {"section_hint", good + "[sillo]\nshape = circle\n", "", "did you mean [silo]?"},
+      {"wrong_section", good, "--set silo.grain_diameter=0.004", "did you mean material.grain_diameter?"},
   };
   check_bad_inputs("janssen", cases);
 }
@@ -175,4 +189,47 @@ TEST(Cli, UnknownCommandExitsTwo) {
   const auto r = run_silo("frobnicate --config x");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos);
+}
+
+// Legal values that are more likely slips of units (docs/inputs.md): a warning
+// on stderr naming key, value, origin and range, once, whatever --quiet says;
+// the run goes on.
+TEST(Cli, ImplausibleValuesWarnButRun) {
+  const std::string def = (fs::path(SILO_SOURCE_DIR) / "configs" / "default.ini").string();
+  const auto out = scratch_dir("warn_out");
+  struct Case {
+    const char* set;
+    const char* expect;
+    std::size_t warnings = 1;
+  };
+  const Case cases[] = {
+      {"silo.diameter=6000",
+       "silo janssen: warning: silo.diameter = 6000 (--set) is outside the plausible range of 0.01 to 200 m"},
+      {"material.friction_angle=0.5",
+       "silo janssen: warning: material.friction_angle = 0.5 (--set) is outside the plausible range of 5 to "
+       "60 deg"},
+      // 1.2 grains across: a column of 1 site per layer, and a grain over 0.1 m
+      {"material.grain_diameter=5",
+       "silo janssen: warning: material.grain_diameter = 5 (--set): grains across the section d_c / d = 1.19",
+       2},
+      {"material.grain_diameter=0.5", "material.grain_diameter = 0.5 (--set) is outside the plausible range"},
+      {"material.density=2.5", "material.density = 2.5 (--set) is outside the plausible range of 100 to"},
+      {"silo.height=24000", "silo.height = 24000 (--set)"},
+  };
+  for (const auto& c : cases) {
+    const auto r =
+        run_silo("janssen --quiet --config " + def + " --out " + out.string() + " --set " + c.set, "warn");
+    EXPECT_EQ(r.status, 0) << c.set << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.set << ": stderr was '" << r.err << "'";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), std::ptrdiff_t(c.warnings)) << c.set << "\n"
+                                                                                        << r.err;
+  }
+  EXPECT_TRUE(fs::exists(out / "janssen_layers.csv"));
+  // silo check warns too, naming the file's line.
+  const auto cfg = write_config("radians.ini", good + "friction_angle = 0.5\n");
+  const auto r = run_silo("check --config " + cfg.string(), "warn_check");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("silo check: warning: material.friction_angle = 0.5 (" + cfg.string() + ":9)"),
+            std::string::npos)
+      << r.err;
 }

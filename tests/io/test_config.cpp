@@ -5,6 +5,7 @@
 #include "silo/common/error.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/io/config.hpp"
+#include "silo/io/input_ranges.hpp"
 #include "silo/io/references.hpp"
 
 using namespace silo;
@@ -80,7 +81,10 @@ TEST(Config, BadInputsNameTheCulprit) {
       {"silo.segments", "2", "silo.segments = 2"},
       {"silo.width", "3", "silo.width = 3 (--set): not used by silo.shape = circle"},
       {"silo.colour", "red", "unknown key silo.colour (--set)"},
-      {"silos.shape", "circle", "unknown section [silos]"},
+      {"silos.shape", "circle", "unknown section [silos] (--set); did you mean [silo]?"},
+      {"silo.heigth", "24", "unknown key silo.heigth (--set); did you mean silo.height?"},
+      {"material.frictionangle", "30", "did you mean material.friction_angle?"},
+      {"silo.grain_diameter", "0.004", "did you mean material.grain_diameter?"},
       {"material.name", "gravel", "material.name = gravel (test.ini:6): not in EN 1991-4 Table E.1"},
       {"material.friction_angle", "95", "material.friction_angle"},
       {"material.wall_friction_angle", "0", "material.wall_friction_angle"},
@@ -101,6 +105,63 @@ TEST(Config, BadInputsNameTheCulprit) {
     EXPECT_NE(msg.find(bc.expect), std::string::npos)
         << bc.key << " = " << bc.value << " gave: '" << msg << "', expected to contain '" << bc.expect << "'";
   }
+}
+
+// A key far from every known one gets no guess.
+TEST(Config, NoGuessForAnUnrelatedKey) {
+  RawConfig r = base();
+  r.set("material.colour", "red");
+  EXPECT_EQ(error_of(r).find("did you mean"), std::string::npos) << error_of(r);
+}
+
+TEST(Config, PlausibleValuesGiveNoWarning) { EXPECT_TRUE(range_warnings(build_config(base())).empty()); }
+
+// Each row of the table, one value past its bound: one warning naming the key.
+TEST(Config, ImplausibleValuesWarnNamingTheKey) {
+  struct Case {
+    const char* key;
+    const char* value;
+    const char* expect;
+    std::size_t warnings = 1;
+  };
+  const Case cases[] = {
+      {"silo.diameter", "6000",
+       "silo.diameter = 6000 (test.ini:3) is outside the plausible range of 0.01 to 200 m"},
+      {"silo.height", "0.005", "silo.height = 0.005 (test.ini:4) is outside"},
+      {"material.grain_diameter", "5e-6", "material.grain_diameter = 5e-6 (test.ini:7) is outside"},
+      // a grain under 5 across the 6 m silo is over 0.1 m too: two warnings
+      {"material.grain_diameter", "2", "(test.ini:7): grains across the section d_c / d = 2.99", 2},
+      {"material.density", "25000",
+       "material.density = 25000 (--set) is outside the plausible range of 100 to 20000 kg/m^3"},
+      {"material.unit_weight", "8", "material.unit_weight = 8 (--set) is outside"},
+      {"material.friction_angle", "0.5", "material.friction_angle = 0.5 (--set)"},
+      {"material.wall_friction_angle", "0.3", "material.wall_friction_angle = 0.3 (--set)"},
+      {"material.repose_angle", "70",
+       "material.repose_angle = 70 (--set) is outside the plausible range of 5 to 60 deg"},
+  };
+  for (const auto& c : cases) {
+    RawConfig r = base();
+    const RawValue* old = r.find(c.key);
+    r.set(c.key, c.value, old ? old->origin : "--set");
+    const auto w = range_warnings(build_config(r));
+    ASSERT_EQ(w.size(), c.warnings) << c.key << " = " << c.value;
+    EXPECT_NE(w.back().find(c.expect), std::string::npos) << w.back();
+  }
+}
+
+// The rows of a polygon and of a value the run takes from the material's table.
+TEST(Config, ImplausibleBoundingBoxAndDefaultsWarn) {
+  RawConfig r = base();
+  r.values.erase("silo.diameter");
+  r.set("silo.shape", "polygon");
+  r.set("silo.vertices", "\"0 0, 3000 0, 3000 1000, 0 1000\"", "test.ini:9");
+  const auto w = range_warnings(build_config(r));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("silo.vertices = 0 0, 3000 0, 3000 1000, 0 1000 (test.ini:9): the larger side of its "
+                      "bounding box = 3000 m, plausibly 0.01 to 200 m"),
+            std::string::npos)
+      << w[0];
+  for (const auto& row : input_ranges()) EXPECT_LT(row.low, row.high) << row.key;
 }
 
 TEST(Config, CustomMaterialNeedsItsAngles) {
