@@ -5,6 +5,7 @@ usage: plot_profile.py LAYERS_CSV OUT_PNG
 Depth runs downward, as in a silo. Uses Debian's python3-matplotlib.
 """
 import csv
+import os
 import sys
 
 import matplotlib
@@ -29,10 +30,14 @@ def main() -> int:
         keys = [k for k in rows[0] if k.startswith("p_h_q")]
         if len(keys) >= 2:
             ax.fill_betweenx(z, col(keys[0]), col(keys[-1]), alpha=0.25, label=f"{keys[0][4:-3]}..{keys[-1][4:-3]} band")
-    ax.plot(col("p_h_Pa"), z, label="p_h (model)", lw=2)
+    # silo names every layers file <command>_layers.csv; janssen's own p_h is
+    # its Janssen column, drawn once.
+    command = os.path.basename(sys.argv[1]).removesuffix("_layers.csv")
+    ax.plot(col("p_h_Pa"), z, label=f"p_h ({command})", lw=2)
     for name, style in (("p_h_janssen_Pa", "--"), ("p_hf_en1991_Pa", ":")):
-        if name in rows[0]:
+        if name in rows[0] and not (command == "janssen" and name == "p_h_janssen_Pa"):
             ax.plot(col(name), z, style, label=name[:-3])
+    ax.set_title(f"silo {command}")
     ax.invert_yaxis()
     ax.set_xlabel("wall normal pressure p_h (Pa)")
     ax.set_ylabel("depth z (m)")
@@ -41,8 +46,6 @@ def main() -> int:
     fig.tight_layout()
     tmp = sys.argv[2] + ".tmp.png"
     fig.savefig(tmp, dpi=120)
-    import os
-
     os.replace(tmp, sys.argv[2])  # whole or not at all
     return 0
 

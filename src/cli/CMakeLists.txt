@@ -3,6 +3,7 @@ add_executable(silo
   main.cpp
   commands.cpp
   options.cpp
+  plot.cpp
   cmd_check.cpp
   cmd_janssen.cpp
   cmd_ca.cpp
@@ -10,7 +11,17 @@ add_executable(silo
   dem_outputs.cpp
   cmd_deposit.cpp)
 target_link_libraries(silo PRIVATE silo::io Boost::program_options silo_warnings)
-target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"
-  SILO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # The binary sits at build/<type>/bin/silo, where README and tools/ expect it.
 set_target_properties(silo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# output.plot's script, relative to the directory above bin/: the build tree
+# and an install share this layout, so silo finds the script from its own
+# location, wherever the tree is copied or installed. configure_file copies it
+# again whenever tools/plot_profile.py changes.
+set(SILO_SHARE_DIR share/silo)
+configure_file(${PROJECT_SOURCE_DIR}/tools/plot_profile.py
+  ${PROJECT_BINARY_DIR}/${SILO_SHARE_DIR}/plot_profile.py COPYONLY)
+target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"
+  SILO_SHARE_DIR="${SILO_SHARE_DIR}")
+install(TARGETS silo RUNTIME DESTINATION bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_profile.py DESTINATION ${SILO_SHARE_DIR})

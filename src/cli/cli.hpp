@@ -49,6 +49,12 @@ io::Config load_config(const CommonOptions& opts);
 // "silo COMMAND: warning: MESSAGE" on stderr.
 void warn(const CommonOptions& opts, const std::string& message);
 
+// output.plot = true: <command>_profile.png from the <command>_layers.csv the
+// command has written, by the plot_profile.py installed beside the binary
+// (docs/inputs.md). A missing script or python3 costs the plot only: a
+// warning, not a failure.
+void plot_profile(const io::Config& c, const CommonOptions& opts);
+
 void print_main_help();
 
 int run_check(const CommonOptions& opts);

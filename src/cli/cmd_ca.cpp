@@ -98,14 +98,6 @@ nlohmann::json counters_json(const ca::CaCounters& c) {
           {"infeasible_sites", c.infeasible}};
 }
 
-void maybe_plot(const Prepared& p, const CommonOptions& opts, const std::string& stem) {
-  if (!p.config.output.plot) return;
-  const std::string cmd = "/usr/bin/python3 " SILO_TOOLS_DIR "/plot_profile.py " +
-                          (opts.out_dir / (stem + "_layers.csv")).string() + " " +
-                          (opts.out_dir / (stem + "_profile.png")).string();
-  if (std::system(cmd.c_str()) != 0) std::cerr << "silo: warning: plot failed: " << cmd << "\n";
-}
-
 void write_floor_csv(std::ostream& out, const ca::CaResult& r) {
   out << "x_m,y_m,F_x_N,F_y_N,F_z_N\n";
   char buf[160];
@@ -165,7 +157,7 @@ int run_ca(const CommonOptions& opts) {
   s["site_updates_per_s"] = static_cast<double>(r.counters.site_updates) / run_s;
   s["peak_rss_MiB"] = io::peak_rss_MiB();
   io::write_json_atomic(opts.out_dir / "ca_summary.json", s);
-  maybe_plot(p, opts, "ca");
+  plot_profile(p.config, opts);
   if (!opts.quiet) {
     std::printf("ca: rule %s, %d layers x %lld sites, %.3g site updates/s\n",
                 ca::to_string(p.setup.params.rule), p.setup.params.layers,
@@ -228,7 +220,7 @@ int run_ensemble(const CommonOptions& opts) {
   s["site_updates_per_s"] = static_cast<double>(r.counters.site_updates) / run_s;
   s["peak_rss_MiB"] = io::peak_rss_MiB();
   io::write_json_atomic(opts.out_dir / "ensemble_summary.json", s);
-  maybe_plot(p, opts, "ensemble");
+  plot_profile(p.config, opts);
   if (!opts.quiet)
     std::printf(
         "ensemble: %d runs of %s on %d threads in %.3g s (%.3g site updates/s); wrote "

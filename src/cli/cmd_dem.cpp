@@ -282,6 +282,7 @@ int run_dem(const CommonOptions& opts) {
   io::write_file_atomic(opts.out_dir / "dem_layers.csv", io::profile_csv(profile));
   io::write_file_atomic(opts.out_dir / "dem_energy.csv", energy.text());
   io::write_json_atomic(opts.out_dir / "dem_summary.json", s);
+  plot_profile(c, opts);
   if (!opts.quiet) {
     std::printf(
         "dem: %zu grains, %llu steps of %.3g s (%s at t = %.4g s), %.3g grain-steps/s on %d threads\n", n,

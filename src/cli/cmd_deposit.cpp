@@ -141,6 +141,7 @@ int run_deposit(const CommonOptions& opts) {
       st.placed > 0 ? static_cast<double>(dep.bytes() + f.bytes()) / static_cast<double>(st.placed) : 0.0;
   s["elapsed_s"] = seconds_since(t0);
   io::write_json_atomic(opts.out_dir / "deposit_summary.json", s);
+  plot_profile(c, opts);
 
   if (!opts.quiet) {
     std::printf("deposited %lld grains (%lld failed) in %.3g s (%.3g grains/s); top %.4g m, surface %.4g m\n",

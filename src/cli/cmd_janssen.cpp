@@ -58,6 +58,7 @@ int run_janssen(const CommonOptions& opts) {
   s["counts"] = {{"depths", n}};
   s["elapsed_s"] = seconds_since(t0);
   io::write_json_atomic(opts.out_dir / "janssen_summary.json", s);
+  plot_profile(c, opts);
   if (!opts.quiet)
     std::printf("wrote %s and %s\n", (opts.out_dir / "janssen_layers.csv").c_str(),
                 (opts.out_dir / "janssen_summary.json").c_str());

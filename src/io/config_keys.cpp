@@ -110,7 +110,10 @@ const std::vector<KeyInfo>& known_keys() {
        "(false)"},
       {"deposit.max_roll_steps", "bound on fall/roll stages per grain (default 200)"},
       {"output.vtk", "write VTK files (true|false, default false)"},
-      {"output.plot", "write a PNG plot with tools/plot_profile.py (true|false, default false)"},
+      {"output.plot",
+       "write <command>_profile.png of p_h(z) by share/silo/plot_profile.py beside bin/ (or "
+       "$SILO_PLOT_SCRIPT); "
+       "true|false, default false"},
   };
 #undef SILO_CENTRAL_POINT
   return keys;

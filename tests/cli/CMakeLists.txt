@@ -1,3 +1,8 @@
 # Runs the real binary: exit status and messages are the contract.
 silo_add_test(test_cli SOURCES test_cli.cpp LIBS silo::common)
 add_dependencies(test_cli silo)
+# The install rules: the installed binary finds its plot script.
+add_test(NAME CliInstall.InstalledSiloPlots
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_plots.cmake)
+set_tests_properties(CliInstall.InstalledSiloPlots PROPERTIES TIMEOUT 120)

@@ -1,5 +1,5 @@
 #pragma once
-// Runs the silo binary in a shell and captures exit status, stdout and stderr.
+// Runs the silo binary (or a copy) in a shell and captures exit status, stdout and stderr.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,18 +31,23 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return p;
 }
 
-inline RunResult run_silo(const std::string& args, const std::string& tag = "run") {
+// `program` is a shell word: quote a path with spaces, prefix VAR=value.
+inline RunResult run_program(const std::string& program, const std::string& args,
+                             const std::string& tag = "run") {
   const auto dir = scratch_dir("io");
   const auto out = dir / (tag + ".out");
   const auto err = dir / (tag + ".err");
-  const std::string cmd =
-      std::string(SILO_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string cmd = program + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int raw = std::system(cmd.c_str());
   RunResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp_file(out);
   r.err = slurp_file(err);
   return r;
+}
+
+inline RunResult run_silo(const std::string& args, const std::string& tag = "run") {
+  return run_program(SILO_BINARY, args, tag);
 }
 
 inline std::filesystem::path write_config(const std::string& name, const std::string& text) {

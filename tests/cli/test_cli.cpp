@@ -233,3 +233,74 @@ TEST(Cli, ImplausibleValuesWarnButRun) {
             std::string::npos)
       << r.err;
 }
+
+namespace {
+
+// A copy of the build's bin/silo and share/silo/plot_profile.py under `root`
+// (the installed layout), or of the binary alone; the binary's path, quoted
+// for the shell.
+std::string copy_of_build(const fs::path& root, bool with_script) {
+  fs::remove_all(root);
+  fs::create_directories(root / "bin");
+  fs::copy_file(SILO_BINARY, root / "bin" / "silo");
+  if (with_script) {
+    fs::create_directories(root / "share" / "silo");
+    fs::copy_file(fs::path(SILO_BINARY).parent_path().parent_path() / "share" / "silo" / "plot_profile.py",
+                  root / "share" / "silo" / "plot_profile.py");
+  }
+  return "'" + (root / "bin" / "silo").string() + "'";
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace
+
+// output.plot needs neither the source tree nor a shell: a copy of the build
+// in a directory whose name has spaces plots every command's profile.
+TEST(Cli, PlotsFromACopyOfTheBuild) {
+  const fs::path root = scratch_dir("plot") / "copy of build";
+  const std::string silo = copy_of_build(root, true);
+  const auto cfg = write_config("plot.ini", small_square("layers = 20\n[ensemble]\nruns = 2\n[deposit]\n"
+                                                         "fill_height = 0.03\n[dem]\ngrains = 60\n"
+                                                         "max_time = 0.05\nsettle_time = 0.02\n"));
+  for (const std::string command : {"janssen", "ca", "ensemble", "deposit", "dem"}) {
+    const fs::path out = root / ("out " + command);
+    const std::string extra = command == "ensemble" ? " --set ca.rule=random" : "";
+    const auto r = run_program(silo,
+                               command + " --quiet --config " + cfg.string() + " --out " + quoted(out) +
+                                   " --set output.plot=true" + extra,
+                               "plot_" + command);
+    ASSERT_EQ(r.status, 0) << command << ": " << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << command << ": " << r.err;
+    const fs::path png = out / (command + "_profile.png");
+    ASSERT_TRUE(fs::exists(png)) << command << ": " << r.err;
+    EXPECT_GT(fs::file_size(png), 1000u) << command;
+  }
+}
+
+// Without the script the plot is lost, nothing else: a warning naming what
+// was looked for, exit 0 and the results. SILO_PLOT_SCRIPT points elsewhere.
+TEST(Cli, PlotWithoutItsScriptWarns) {
+  const fs::path root = scratch_dir("noplot") / "bare";
+  const std::string silo = copy_of_build(root, false);
+  const auto cfg = write_config("noplot.ini", good);
+  const fs::path out = root / "out";
+  const std::string args =
+      "janssen --quiet --config " + cfg.string() + " --out " + quoted(out) + " --set output.plot=true";
+  const auto r = run_program(silo, args, "noplot");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("silo janssen: warning: output.plot = true (--set): no "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the plot script " + (root / "share" / "silo" / "plot_profile.py").string() +
+                       " does not exist"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(out / "janssen_layers.csv"));
+  EXPECT_TRUE(fs::exists(out / "janssen_summary.json"));
+  EXPECT_FALSE(fs::exists(out / "janssen_profile.png"));
+
+  const fs::path script = fs::path(SILO_BINARY).parent_path().parent_path() / "share/silo/plot_profile.py";
+  const auto e = run_program("SILO_PLOT_SCRIPT=" + quoted(script) + " " + silo, args, "envplot");
+  EXPECT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(e.err, "");
+  EXPECT_TRUE(fs::exists(out / "janssen_profile.png"));
+}
