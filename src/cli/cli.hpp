@@ -43,8 +43,18 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
 // messages) and applies --set overrides. Throws InputError.
 io::RawConfig read_raw_config(const CommonOptions& opts);
 
-// read_raw_config + io::build_config.
+// read_raw_config + io::build_config; warns of values outside their
+// plausible ranges (io::range_warnings), once per run, whatever --quiet says.
 io::Config load_config(const CommonOptions& opts);
+
+// "silo COMMAND: warning: MESSAGE" on stderr.
+void warn(const CommonOptions& opts, const std::string& message);
+
+// output.plot = true: <command>_profile.png from the <command>_layers.csv the
+// command has written, by the plot_profile.py installed beside the binary
+// (docs/inputs.md). A missing script or python3 costs the plot only: a
+// warning, not a failure.
+void plot_profile(const io::Config& c, const CommonOptions& opts);
 
 void print_main_help();
 

@@ -116,6 +116,7 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
     return reference_from({}, slurp(dir / "dem_layers.csv"), s, origin + " " + dir.string());
   }
   CommonOptions dem_opts = opts;
+  dem_opts.command = "dem";
   dem_opts.out_dir = opts.out_dir / "dem";
   dem_opts.resume = false;
   const DemRun run = run_dem_files(dem_opts, c);
