@@ -19,7 +19,7 @@ def main() -> int:
         print(__doc__, file=sys.stderr)
         return 2
     with open(sys.argv[1], newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))  # '#': an invalid run's mark
     if not rows:
         print(f"{sys.argv[1]}: no rows", file=sys.stderr)
         return 2

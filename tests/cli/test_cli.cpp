@@ -265,13 +265,15 @@ TEST(Cli, PlotsFromACopyOfTheBuild) {
                                                          "max_time = 0.05\nsettle_time = 0.02\n"));
   for (const std::string command : {"janssen", "ca", "ensemble", "deposit", "dem"}) {
     const fs::path out = root / ("out " + command);
-    const std::string extra = command == "ensemble" ? " --set ca.rule=random" : "";
+    // The DEM stops at 0.05 s, unsettled: its files are marked invalid (a
+    // first '#' line, which the script skips) and it warns so.
+    const std::string extra = command == "dem" ? " --allow-unsettled" : "";
     const auto r = run_program(silo,
                                command + " --quiet --config " + cfg.string() + " --out " + quoted(out) +
                                    " --set output.plot=true" + extra,
                                "plot_" + command);
     ASSERT_EQ(r.status, 0) << command << ": " << r.err;
-    EXPECT_EQ(r.err.find("warning"), std::string::npos) << command << ": " << r.err;
+    EXPECT_EQ(r.err.find("output.plot"), std::string::npos) << command << ": " << r.err;
     const fs::path png = out / (command + "_profile.png");
     ASSERT_TRUE(fs::exists(png)) << command << ": " << r.err;
     EXPECT_GT(fs::file_size(png), 1000u) << command;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "deposited.hpp"
@@ -158,15 +160,24 @@ TEST(DepositBulk, ProfileBandsAndBalance) {
   EXPECT_GT(phi[mid], 0.45);
   EXPECT_LT(phi[mid], 0.65);
   EXPECT_NEAR(coord[mid], 6.0, 1.0);
-  // The solid in all bands is the grain volume (exact sphere-slab volumes;
-  // the top band takes everything above z_s): 1e-12 relative round-off.
+  // The solid in all bands is the grain volume below the equivalent surface
+  // (exact sphere-slab volumes; the top band ends at z_s, issue 16: the caps
+  // above it are no band's): 1e-12 relative round-off.
+  double above = 0.0;
+  for (std::size_t i = 0; i < r.pk.size(); ++i) {
+    if (!r.pk.is_grain(i)) continue;
+    const double rad = r.pk.r[i], h = std::clamp(r.pk.z[i] + rad - z_s, 0.0, 2.0 * rad);
+    above += pi * h * h * (3.0 * rad - h) / 3.0;
+  }
+  EXPECT_GT(above, 0.0);
+  for (double p : phi) EXPECT_LE(p, 0.75);
   double solid = 0.0;
   for (std::size_t k = 0; k < prof.rows.size(); ++k) {
     const double top = k == 0 ? z_s : z_s - static_cast<double>(k) * kD;
     const double thick = top - std::max(0.0, z_s - static_cast<double>(k + 1) * kD);
     solid += phi[k] * r.section.area_m2() * thick;
   }
-  EXPECT_LT(std::abs(solid - grain_volume_m3(r.pk)), 1e-12 * grain_volume_m3(r.pk));
+  EXPECT_LT(std::abs(solid + above - grain_volume_m3(r.pk)), 1e-12 * grain_volume_m3(r.pk));
   // p_v just below the surface is the weight above it (no wall load yet) and
   // positive; the global balance is exact.
   EXPECT_GT(prof.rows.front().p_v_Pa, 0.0);
