@@ -3,85 +3,117 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace silo::ca {
-namespace {
 
-// Insertion sort of at most five values (std::sort here trips g++ 12's
-// -Warray-bounds under the sanitizer flags, a false positive).
-void sort_small(double* v, int n) {
-  for (int i = 1; i < n; ++i)
-    for (int k = i; k > 0 && v[k - 1] > v[k]; --k) std::swap(v[k - 1], v[k]);
+Type7Ranks type7_ranks(std::uint64_t n, double q) {
+  const double h = static_cast<double>(n - 1) * q;
+  const auto lo = std::min(static_cast<std::uint64_t>(std::floor(h)), n - 1);
+  return {lo, std::min(lo + 1, n - 1), h - static_cast<double>(lo)};
 }
 
-}  // namespace
+double type7_quantile(const std::vector<double>& sorted, double q) {
+  const Type7Ranks r = type7_ranks(sorted.size(), q);
+  return sorted[r.lo] + r.weight * (sorted[r.hi] - sorted[r.lo]);
+}
 
-void P2Quantile::add(double x) {
-  if (count_ < 5) {
-    height_[count_++] = x;
-    if (count_ == 5) {
-      sort_small(height_, 5);
-      for (int i = 0; i < 5; ++i) pos_[i] = i + 1;
-      desired_[0] = 1;
-      desired_[1] = 1 + 2 * q_;
-      desired_[2] = 1 + 4 * q_;
-      desired_[3] = 3 + 2 * q_;
-      desired_[4] = 5;
-    }
+QuantileSketch::QuantileSketch(double alpha)
+    : gamma_((1 + alpha) / (1 - alpha)), log_gamma_(std::log((1 + alpha) / (1 - alpha))) {}
+
+void QuantileSketch::Store::add(std::int32_t bucket, std::uint64_t n) {
+  if (counts.empty()) offset = bucket;
+  if (bucket < offset) {
+    counts.insert(counts.begin(), static_cast<std::size_t>(offset - bucket), 0);
+    offset = bucket;
+  }
+  const auto k = static_cast<std::size_t>(bucket - offset);
+  if (k >= counts.size()) counts.resize(k + 1, 0);
+  counts[k] += n;
+}
+
+std::int32_t QuantileSketch::bucket(double magnitude) const {
+  return static_cast<std::int32_t>(std::ceil(std::log(magnitude) / log_gamma_));
+}
+
+double QuantileSketch::representative(std::int32_t bucket) const {
+  return 2 * std::pow(gamma_, bucket) / (gamma_ + 1);
+}
+
+void QuantileSketch::add(double x) {
+  ++count_;
+  if (x == 0.0)
+    ++zeros_;
+  else
+    (x > 0 ? positive_ : negative_).add(bucket(std::abs(x)), 1);
+}
+
+void QuantileSketch::merge(const QuantileSketch& other) {
+  if (other.gamma_ != gamma_) throw std::invalid_argument("QuantileSketch::merge: different accuracies");
+  for (auto [mine, theirs] :
+       {std::pair{&positive_, &other.positive_}, std::pair{&negative_, &other.negative_}})
+    for (std::size_t k = 0; k < theirs->counts.size(); ++k)
+      if (theirs->counts[k] > 0) mine->add(theirs->offset + static_cast<std::int32_t>(k), theirs->counts[k]);
+  zeros_ += other.zeros_;
+  count_ += other.count_;
+}
+
+// Ascending order: the negatives from the largest |x| down, the zeros, the
+// positives from the smallest up.
+double QuantileSketch::value_at_rank(std::uint64_t rank) const {
+  std::uint64_t below = 0;
+  for (std::size_t k = negative_.counts.size(); k-- > 0;) {
+    below += negative_.counts[k];
+    if (rank < below) return -representative(negative_.offset + static_cast<std::int32_t>(k));
+  }
+  below += zeros_;
+  if (rank < below) return 0.0;
+  for (std::size_t k = 0; k + 1 < positive_.counts.size(); ++k) {
+    below += positive_.counts[k];
+    if (rank < below) return representative(positive_.offset + static_cast<std::int32_t>(k));
+  }
+  return representative(positive_.offset + static_cast<std::int32_t>(positive_.counts.size()) - 1);
+}
+
+double QuantileSketch::quantile(double q) const {
+  if (count_ == 0) return 0.0;
+  const Type7Ranks r = type7_ranks(count_, q);
+  const double lo = value_at_rank(r.lo);
+  return lo + r.weight * (value_at_rank(r.hi) - lo);
+}
+
+RunQuantiles::RunQuantiles(std::int64_t exact_limit, std::int64_t expected_count)
+    : exact_limit_(exact_limit) {
+  values_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, std::min(expected_count, exact_limit))));
+}
+
+void RunQuantiles::add(double x) {
+  if (!sketching_ && static_cast<std::int64_t>(values_.size()) < exact_limit_) {
+    values_.push_back(x);
+    sorted_ = false;
     return;
   }
-  ++count_;
-  int k;
-  if (x < height_[0]) {
-    height_[0] = x;
-    k = 0;
-  } else if (x >= height_[4]) {
-    height_[4] = x;
-    k = 3;
-  } else {
-    k = 0;
-    while (k < 3 && x >= height_[k + 1]) ++k;
+  if (!sketching_) {
+    for (double v : values_) sketch_.add(v);
+    std::vector<double>().swap(values_);
+    sketching_ = true;
   }
-  for (int i = k + 1; i < 5; ++i) pos_[i] += 1;
-  const double inc[5] = {0, q_ / 2, q_, (1 + q_) / 2, 1};
-  for (int i = 0; i < 5; ++i) desired_[i] += inc[i];
-  for (int i = 1; i < 4; ++i) {
-    const double d = desired_[i] - pos_[i];
-    if ((d >= 1 && pos_[i + 1] - pos_[i] > 1) || (d <= -1 && pos_[i - 1] - pos_[i] < -1)) {
-      const double s = d >= 0 ? 1.0 : -1.0;
-      // piecewise-parabolic prediction, linear if it would leave the bracket
-      const double hp =
-          height_[i] +
-          s / (pos_[i + 1] - pos_[i - 1]) *
-              ((pos_[i] - pos_[i - 1] + s) * (height_[i + 1] - height_[i]) / (pos_[i + 1] - pos_[i]) +
-               (pos_[i + 1] - pos_[i] - s) * (height_[i] - height_[i - 1]) / (pos_[i] - pos_[i - 1]));
-      if (height_[i - 1] < hp && hp < height_[i + 1]) {
-        height_[i] = hp;
-      } else {
-        const int j = i + static_cast<int>(s);
-        height_[i] += s * (height_[j] - height_[i]) / (pos_[j] - pos_[i]);
-      }
-      pos_[i] += s;
-    }
-  }
+  sketch_.add(x);
 }
 
-double P2Quantile::value() const {
-  if (count_ == 0) return 0.0;
-  if (count_ >= 5) return height_[2];
-  double v[5];
-  std::copy(height_, height_ + count_, v);
-  sort_small(v, count_);
-  const double r = q_ * (count_ - 1);
-  const int lo = static_cast<int>(std::floor(r));
-  const int hi = std::min(lo + 1, count_ - 1);
-  return v[lo] + (r - lo) * (v[hi] - v[lo]);
+double RunQuantiles::quantile(double q) const {
+  if (sketching_) return sketch_.quantile(q);
+  if (values_.empty()) return 0.0;
+  if (!sorted_) std::sort(values_.begin(), values_.end());
+  sorted_ = true;
+  return type7_quantile(values_, q);
 }
 
-RunningStats::RunningStats(const std::vector<double>& quantiles) {
-  for (double q : quantiles) q_.emplace_back(q);
-}
+RunningStats::RunningStats(std::vector<double> quantiles, std::int64_t exact_limit,
+                           std::int64_t expected_count)
+    : q_(std::move(quantiles)), values_(exact_limit, expected_count) {}
 
 void RunningStats::add(double x) {
   ++n_;
@@ -89,7 +121,7 @@ void RunningStats::add(double x) {
   mean_ += delta / static_cast<double>(n_);
   m2_ += delta * (x - mean_);
   max_ = n_ == 1 ? x : std::max(max_, x);
-  for (auto& q : q_) q.add(x);
+  values_.add(x);
 }
 
 double RunningStats::stddev() const { return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_ - 1)) : 0.0; }
@@ -142,11 +174,23 @@ std::string quantile_name(double q) {
 
 }  // namespace
 
+std::string quantile_method(const EnsembleOptions& options) {
+  if (options.runs <= options.exact_runs) return "exact order statistics, type 7 linear interpolation";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "log-bucket sketch, type 7 linear interpolation, relative error <= %g",
+                sketch_relative_error);
+  return buf;
+}
+
 EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, const EnsembleOptions& options) {
   const std::size_t L = static_cast<std::size_t>(params.layers);
   // stats[quantity][layer], quantity 0 = p_v, 1 = p_h, 2 = p_w
-  std::vector<std::vector<RunningStats>> stats(3,
-                                               std::vector<RunningStats>(L, RunningStats(options.quantiles)));
+  std::vector<std::vector<RunningStats>> stats(3);
+  for (auto& quantity : stats) {
+    quantity.reserve(L);  // built in place: a copy would not keep the reserved values
+    for (std::size_t k = 0; k < L; ++k)
+      quantity.emplace_back(options.quantiles, options.exact_runs, options.runs);
+  }
   EnsembleResult out;
   std::vector<double> z(L, 0.0);
   const int batch = std::max(1, 4 * options.threads);

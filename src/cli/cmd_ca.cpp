@@ -33,12 +33,12 @@ struct Prepared {
 Prepared prepare(const CommonOptions& opts, bool ensemble) {
   const auto t0 = Clock::now();
   io::Config c = load_config(opts);
-  io::CaSetup s = io::read_ca_setup(c);
+  io::CaSetup s = io::read_ca_setup(c, ensemble ? ca::Rule::random : ca::Rule::normal);
   if (ensemble) {
     io::read_ensemble_setup(c);
     if (s.params.rule != ca::Rule::random && s.params.rule != ca::Rule::qmodel)
       throw InputError(io::describe(c.raw, "ca.rule") +
-                       ": an ensemble needs a stochastic rule (random or qmodel)");
+                       ": an ensemble needs a stochastic rule (random or qmodel); try --set ca.rule=random");
   }
   io::ensure_output_dir(opts.out_dir);
   ca::Lattice lat(c.silo.section, s.lattice);
@@ -195,6 +195,7 @@ int run_ensemble(const CommonOptions& opts) {
   ca::EnsembleOptions eo;
   eo.runs = e.runs;
   eo.quantiles = e.quantiles;
+  eo.exact_runs = e.exact_runs;
   eo.seed0 = opts.seed.value_or(1);
   eo.threads = opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const auto t_run = Clock::now();
@@ -219,6 +220,8 @@ int run_ensemble(const CommonOptions& opts) {
   s["seed0"] = eo.seed0;
   s["threads"] = eo.threads;
   s["quantiles"] = e.quantiles;
+  s["exact_runs"] = e.exact_runs;
+  s["quantile_method"] = ca::quantile_method(eo);
   s["counts"] = counters_json(r.counters);
   s["totals"] = {{"max_balance_residual", r.max_balance_residual}};
   s["fit"] = fit_json(prof, p);

@@ -7,11 +7,11 @@
 
 namespace silo::io {
 
-CaSetup read_ca_setup(const Config& c) {
+CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
   const RawConfig& raw = c.raw;
   CaSetup s;
   try {
-    s.params.rule = ca::parse_rule(read_word(raw, "ca.rule", "normal"));
+    s.params.rule = ca::parse_rule(read_word(raw, "ca.rule", ca::to_string(default_rule)));
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + describe(raw, "ca.rule") + ")");
   }
@@ -76,6 +76,9 @@ EnsembleSetup read_ensemble_setup(const Config& c) {
   e.runs = read_int(raw, "ensemble.runs", 100);
   if (e.runs < 1 || e.runs > 10000000)
     throw InputError(describe(raw, "ensemble.runs") + ": must be in [1, 1e7]");
+  e.exact_runs = read_int(raw, "ensemble.exact_runs", ca::default_exact_runs);
+  if (e.exact_runs < 0 || e.exact_runs > 10000000)
+    throw InputError(describe(raw, "ensemble.exact_runs") + ": must be in [0, 1e7]");
   if (has_key(raw, "ensemble.quantiles")) {
     e.quantiles.clear();
     std::stringstream ss(read_word(raw, "ensemble.quantiles", ""));

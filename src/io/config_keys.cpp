@@ -39,7 +39,7 @@ const std::vector<KeyInfo>& known_keys() {
       {"reference.K_rule", "jaky|koenen|en1991|given (default jaky)"},
       {"reference.packing_fraction", "solid fraction for gamma = rho_s g packing (default 0.6)"},
       {"reference.points", "depth samples of `silo janssen` (default 41)"},
-      {"ca.rule", "normal|friction|random|qmodel (default normal)"},
+      {"ca.rule", "normal|friction|random|qmodel (default normal; silo ensemble: random)"},
       {"ca.supports", "3 (the FCC tripod, default) | 6 (the ring of six base grains around the hollow)"},
       {"ca.wall", "grains (rough wall of fixed grains, default) | smooth (wall plane with phi_w)"},
       {"ca.surface", "flat (default) | heap (cone at the angle of repose from ca.heap_x/y)"},
@@ -50,6 +50,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"ca.random_tries", "draws of the random rule before it shrinks toward a feasible split (default 16)"},
       {"ensemble.runs", "stochastic CA runs (default 100)"},
       {"ensemble.quantiles", "\"0.05, 0.5, 0.95\" quantiles per layer"},
+      {"ensemble.exact_runs",
+       "quantiles are exact order statistics up to this many runs, a sketch of relative error 1e-3 beyond "
+       "(default 5000; stored values: runs x layers x 24 bytes)"},
       {"dem.contact", "hooke|hertz (default hooke, LIGGGHTS' hooke with tangential history)"},
       {"dem.youngs_modulus", "Young's modulus E of grains and walls (Pa, default 5e7)"},
       {"dem.poisson_ratio", "Poisson's ratio nu (default 0.3)"},

@@ -123,10 +123,12 @@ TEST(Cli, BadCaInputsExitTwoNamingTheCulprit) {
   };
   check_bad_inputs("ca", cases);
   const Bad ens[] = {
-      {"ens_rule", good, "", "an ensemble needs a stochastic rule"},
-      {"ens_runs", good, "--set ca.rule=random --set ensemble.runs=0", "ensemble.runs = 0"},
-      {"ens_q", good, "--set ca.rule=random --set ensemble.quantiles=0.5,1.5",
-       "each quantile must lie in (0, 1)"},
+      {"ens_rule", good, "--set ca.rule=normal",
+       "ca.rule = normal (--set): an ensemble needs a stochastic rule (random or qmodel); try --set "
+       "ca.rule=random"},
+      {"ens_runs", good, "--set ensemble.runs=0", "ensemble.runs = 0"},
+      {"ens_exact", good, "--set ensemble.exact_runs=-1", "ensemble.exact_runs = -1"},
+      {"ens_q", good, "--set ensemble.quantiles=0.5,1.5", "each quantile must lie in (0, 1)"},
   };
   check_bad_inputs("ensemble", ens);
 }
@@ -156,6 +158,25 @@ TEST(Cli, CaAndEnsembleRunAndBalance) {
   // same bytes whatever the thread count
   EXPECT_EQ(slurp_file(out / "t1" / "ensemble_layers.csv"), slurp_file(out / "t2" / "ensemble_layers.csv"));
   EXPECT_NE(slurp_file(out / "t1" / "ensemble_layers.csv").find("p_h_q95_Pa"), std::string::npos);
+}
+
+// No shipped config names a rule: the ensemble's default is random (silo
+// ca's stays normal), its quantiles exact for so few runs.
+TEST(Cli, EnsembleRunsOnAShippedConfig) {
+  const auto out = scratch_dir("ens_shipped");
+  const std::string config = (fs::path(SILO_SOURCE_DIR) / "configs" / "goda_ebert.ini").string();
+  const auto r = run_silo("ensemble --config " + config +
+                              " --set silo.height=0.1 --set ensemble.runs=3 --quiet --out " + out.string(),
+                          "ens_shipped");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = slurp_file(out / "ensemble_summary.json");
+  EXPECT_NE(json.find("\"rule\": \"random\""), std::string::npos) << json.substr(0, 800);
+  EXPECT_NE(json.find("\"quantile_method\": \"exact order statistics, type 7 linear interpolation\""),
+            std::string::npos);
+  const auto normal =
+      run_silo("ensemble --config " + config + " --set ca.rule=normal --out " + out.string(), "ens_normal");
+  EXPECT_EQ(normal.status, 2);
+  EXPECT_NE(normal.err.find("--set ca.rule=random"), std::string::npos) << normal.err;
 }
 
 // EN 1991-4's h_c follows the fill, not the wall: 30 layers of 5 mm grains

@@ -1,12 +1,20 @@
 #pragma once
 // Ensembles of stochastic CA runs (DESIGN §4): runs with seeds
-// seed0 .. seed0 + N - 1, statistics per layer computed streaming (Welford
-// mean and variance, the maximum, and P^2 quantile estimators), never all
-// runs in memory. Runs are computed in parallel in batches and merged in run
-// order, so the output is bit-identical for any thread count.
+// seed0 .. seed0 + N - 1, statistics per layer: Welford mean and variance,
+// the maximum, and quantiles. Runs are computed in parallel in batches and
+// merged in run order, so the output is bit-identical for any thread count.
+//
+// Quantiles follow Hyndman & Fan's (1996) type 7 (numpy's default 'linear',
+// R's default): of N sorted values x[0] <= ... <= x[N-1], the q quantile is
+// x[floor h] + (h - floor h)(x[floor h + 1] - x[floor h]) with h = (N - 1) q.
+// Up to EnsembleOptions::exact_runs runs every run's value is kept and the
+// quantiles are these exact order statistics; a larger ensemble moves its
+// values into a QuantileSketch, whose quantiles lie within relative error
+// sketch_relative_error of the exact ones.
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "silo/ca/automaton.hpp"
@@ -14,38 +22,96 @@
 
 namespace silo::ca {
 
-// Jain & Chlamtac (1985) P^2 estimator of one quantile: five markers, O(1)
-// memory, deterministic for a given input order. Exact for fewer than five
-// values (sorted sample, linear interpolation).
-class P2Quantile {
+// Stored values cost runs x layers x 3 x 8 bytes: 673 MiB for the 6 m
+// default silo's 5,878 layers at 5,000 runs (docs/ca.md).
+inline constexpr int default_exact_runs = 5000;
+inline constexpr double sketch_relative_error = 1e-3;
+
+// The two order statistics type 7 interpolates between (0-based ranks) and
+// the weight of the upper one; n > 0.
+struct Type7Ranks {
+  std::uint64_t lo, hi;
+  double weight;
+};
+Type7Ranks type7_ranks(std::uint64_t n, double q);
+
+// Type 7 quantile of a sorted, non-empty sample.
+double type7_quantile(const std::vector<double>& sorted, double q);
+
+// Mergeable log-bucket sketch of relative accuracy alpha (DDSketch, Masson,
+// Rim & Lee 2019). |x| falls in bucket i = ceil(log_gamma |x|), gamma =
+// (1 + alpha) / (1 - alpha); the bucket's representative 2 gamma^i /
+// (gamma + 1) lies within relative error alpha of every value in
+// (gamma^(i-1), gamma^i]. Negative values have their own buckets, zeros a
+// count. quantile(q) takes the representatives of the buckets holding ranks
+// floor h and floor h + 1 and interpolates them with type 7's weight, so
+// |estimate - exact| <= alpha max(|x[floor h]|, |x[floor h + 1]|) (to
+// rounding). Its state is bucket counts, which add: the sketch does not
+// depend on the order of insertion, and sketches of parts merge into the
+// sketch of the whole (issue 21: runs spread over MPI ranks). Memory: 8 bytes
+// a bucket between the smallest and the largest |x| of each sign, about
+// ln(max / min) / (2 alpha) buckets (30 for one layer whose runs scatter by
+// +-3 %).
+class QuantileSketch {
  public:
-  explicit P2Quantile(double q) : q_(q) {}
-  void add(double x);
-  double value() const;
+  explicit QuantileSketch(double alpha = sketch_relative_error);
+  void add(double x);                       // finite x
+  void merge(const QuantileSketch& other);  // same alpha
+  std::uint64_t count() const { return count_; }
+  double quantile(double q) const;  // 0 when empty
 
  private:
-  double q_;
-  int count_ = 0;
-  double height_[5] = {0, 0, 0, 0, 0};
-  double pos_[5] = {1, 2, 3, 4, 5};
-  double desired_[5] = {0, 0, 0, 0, 0};
+  // Counts of buckets offset, offset + 1, ...: dense, grown as needed.
+  struct Store {
+    std::int32_t offset = 0;
+    std::vector<std::uint64_t> counts;
+    void add(std::int32_t bucket, std::uint64_t n);
+  };
+  std::int32_t bucket(double magnitude) const;
+  double representative(std::int32_t bucket) const;
+  double value_at_rank(std::uint64_t rank) const;
+  double gamma_, log_gamma_;
+  Store positive_, negative_;  // negative_ by the bucket of |x|
+  std::uint64_t zeros_ = 0, count_ = 0;
 };
 
-// Streaming statistics of one quantity in one layer.
+// Quantiles of one quantity in one layer across the runs: every value while
+// there are at most exact_limit, then a QuantileSketch (the values moved into
+// it and freed).
+class RunQuantiles {
+ public:
+  RunQuantiles(std::int64_t exact_limit, std::int64_t expected_count);
+  void add(double x);
+  bool exact() const { return !sketching_; }
+  double quantile(double q) const;  // 0 when empty
+
+ private:
+  std::int64_t exact_limit_;
+  bool sketching_ = false;
+  // Sorted in place by the first quantile(): their order matters to nothing else.
+  mutable std::vector<double> values_;
+  mutable bool sorted_ = true;
+  QuantileSketch sketch_;
+};
+
+// Statistics of one quantity in one layer.
 class RunningStats {
  public:
-  explicit RunningStats(const std::vector<double>& quantiles);
+  // expected_count reserves the stored values (min(expected, exact_limit)).
+  explicit RunningStats(std::vector<double> quantiles, std::int64_t exact_limit = default_exact_runs,
+                        std::int64_t expected_count = 0);
   void add(double x);
   double mean() const { return mean_; }
   double stddev() const;  // sample standard deviation (N - 1); 0 for one run
   double max() const { return max_; }
-  double quantile(std::size_t k) const { return q_[k].value(); }
+  double quantile(std::size_t k) const { return values_.quantile(q_[k]); }
   std::int64_t count() const { return n_; }
 
  private:
   std::int64_t n_ = 0;
   double mean_ = 0.0, m2_ = 0.0, max_ = 0.0;
-  std::vector<P2Quantile> q_;
+  std::vector<double> q_;
+  RunQuantiles values_;
 };
 
 // Per-layer pressures of one run: p_v = vertical load / A, p_h = wall normal
@@ -59,9 +125,13 @@ struct EnsembleOptions {
   std::uint64_t seed0 = 0;
   int threads = 1;
   std::vector<double> quantiles{0.05, 0.5, 0.95};
+  int exact_runs = default_exact_runs;  // more runs: quantiles from a QuantileSketch
   // Called after each merged batch with the number of runs done.
   std::function<void(int done)> progress;
 };
+
+// How run_ensemble computes the quantiles of these options, for the summary.
+std::string quantile_method(const EnsembleOptions& options);
 
 struct EnsembleResult {
   // rows: z and the mean p_v, p_h, p_w; extra columns p_X_mean_Pa, p_X_std_Pa,

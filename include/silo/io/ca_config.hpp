@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "silo/ca/automaton.hpp"
+#include "silo/ca/ensemble.hpp"
 #include "silo/ca/lattice.hpp"
 #include "silo/io/config.hpp"
 
@@ -19,11 +20,14 @@ struct CaSetup {
 struct EnsembleSetup {
   int runs = 100;
   std::vector<double> quantiles{0.05, 0.5, 0.95};
+  int exact_runs = ca::default_exact_runs;
 };
 
 // Throws InputError naming the key for a bad value or a combination the
-// model cannot honour (e.g. rule = qmodel with wall = smooth).
-CaSetup read_ca_setup(const Config& c);
+// model cannot honour (e.g. rule = qmodel with wall = smooth). default_rule
+// applies without ca.rule: an ensemble of a deterministic rule would repeat
+// one run.
+CaSetup read_ca_setup(const Config& c, ca::Rule default_rule = ca::Rule::normal);
 EnsembleSetup read_ensemble_setup(const Config& c);
 
 // Solid fraction of the lattice as clipped to the section: grains of the
