@@ -157,7 +157,7 @@ int run_calibrate(const CommonOptions& opts) {
   const auto t0 = Clock::now();
   const io::Config c = load_config(opts);
   io::require_flat_floor(c, "the calibrated lattice automaton");
-  io::CaSetup setup = io::read_ca_setup(c);
+  io::CaSetup setup = io::read_ca_setup(c, ca::Rule::random);
   const int runs = io::read_int(c.raw, "calibrate.runs", 32);
   if (runs < 2 || runs > 100000)
     throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
