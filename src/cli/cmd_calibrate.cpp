@@ -37,27 +37,9 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// dem_layers.csv as named columns; '#' lines (an invalid run's mark) skipped.
-std::map<std::string, std::vector<double>> csv_columns(const std::string& text, const std::string& origin) {
-  std::istringstream in(text);
-  std::string line, cell;
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    if (names.empty()) {
-      while (std::getline(row, cell, ',')) names.push_back(cell);
-      continue;
-    }
-    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k) {
-      try {
-        cols[names[k]].push_back(std::stod(cell));
-      } catch (const std::exception&) {
-        throw InputError(origin + ": column " + names[k] + ": '" + cell + "' is not a number");
-      }
-    }
-  }
+// dem_layers.csv's columns, all that the calibration reads.
+std::map<std::string, std::vector<double>> dem_columns(const std::string& text, const std::string& origin) {
+  auto cols = io::csv_columns(text, origin);
   for (const char* need : {"z_m", "p_h_Pa", "p_w_Pa", "p_h_janssen_model_gamma_Pa",
                            "p_w_janssen_model_gamma_Pa", "p_hf_en1991_Pa", "p_wf_en1991_Pa"})
     if (!cols.count(need) || cols[need].size() != cols["z_m"].size())
@@ -69,7 +51,7 @@ Reference reference_from(const LayerProfile& /*unused*/, const std::string& csv,
                          const std::string& origin) {
   Reference r;
   r.source = origin;
-  const auto cols = csv_columns(csv, origin);
+  const auto cols = dem_columns(csv, origin);
   try {
     r.packing = s.at("packing").at("bulk").get<double>();
     r.surface_m = s.at("packing").at("surface_height_m").get<double>();

@@ -92,6 +92,29 @@ std::string profile_csv(const LayerProfile& profile) {
   return out.str();
 }
 
+std::map<std::string, std::vector<double>> csv_columns(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line, cell;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    if (names.empty()) {
+      while (std::getline(row, cell, ',')) names.push_back(cell);
+      continue;
+    }
+    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k) {
+      double v = 0.0;
+      const auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (res.ec != std::errc() || res.ptr != cell.data() + cell.size())
+        throw InputError(origin + ": column " + names[k] + ": '" + cell + "' is not a number");
+      cols[names[k]].push_back(v);
+    }
+  }
+  return cols;
+}
+
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j) {
   write_file_atomic(path, j.dump(2) + "\n");
 }

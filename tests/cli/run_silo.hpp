@@ -7,8 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "silo/io/output.hpp"
 
 namespace silo::test {
 
@@ -48,6 +52,11 @@ inline RunResult run_program(const std::string& program, const std::string& args
 
 inline RunResult run_silo(const std::string& args, const std::string& tag = "run") {
   return run_program(SILO_BINARY, args, tag);
+}
+
+// A CSV as columns by name (io::csv_columns: '#' lines skipped).
+inline std::map<std::string, std::vector<double>> csv_columns(const std::string& csv) {
+  return io::csv_columns(csv, "test");
 }
 
 inline std::filesystem::path write_config(const std::string& name, const std::string& text) {

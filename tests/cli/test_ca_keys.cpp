@@ -34,23 +34,6 @@ std::filesystem::path run_ca(const std::string& tag, const std::string& sets, in
   return out;
 }
 
-std::vector<double> column(const std::string& csv, const std::string& name) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  int index = -1;
-  std::istringstream head(line);
-  for (int i = 0; std::getline(head, cell, ','); ++i)
-    if (cell == name) index = i;
-  std::vector<double> out;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (int i = 0; std::getline(row, cell, ','); ++i)
-      if (i == index) out.push_back(std::stod(cell));
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST(CaKeys, TheMaterialsValuesGiveTheSameBytes) {
@@ -78,8 +61,8 @@ TEST(CaKeys, PackingFractionScalesEveryLoadExactly) {
   EXPECT_LT(std::abs(j1["totals"]["balance_residual"].get<double>()), 1e-12);
   // The CSV holds 10 significant digits: 1e-9 relative.
   for (const char* q : {"p_v_Pa", "p_h_Pa", "p_w_Pa"}) {
-    const auto a = column(slurp_file(own / "ca_layers.csv"), q),
-               b = column(slurp_file(light / "ca_layers.csv"), q);
+    const auto a = silo::test::csv_columns(slurp_file(own / "ca_layers.csv")).at(q);
+    const auto b = silo::test::csv_columns(slurp_file(light / "ca_layers.csv")).at(q);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
       EXPECT_NEAR(b[i], scale * a[i], 1e-9 * std::abs(a[i]) + 1e-12) << q;

@@ -65,22 +65,6 @@ TEST(DemCli, WritesLayersSummaryAndEnergy) {
   EXPECT_NE(pvd.find(last), std::string::npos);
 }
 
-// dem_layers.csv as columns by name.
-std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream h(line); std::getline(h, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k)
-      cols[names[k]].push_back(std::stod(cell));
-  }
-  return cols;
-}
-
 TEST(DemCli, AnUnsettledBedIsMarkedInvalidAndExitsThree) {
   // One lattice layer under the rim, stopped while it falls (issue 16: this
   // wrote ordinary results with exit 0). The run still writes its files, for
@@ -124,7 +108,7 @@ TEST(DemCli, ASettledBedIsValid) {
   const std::string csv = slurp_file(out / "dem_layers.csv");
   EXPECT_EQ(csv.rfind("layer,", 0), 0u);
   // Equal spheres pack at most at 0.7405 (0.75: a band's ordering at the floor).
-  for (double phi : read_columns(csv).at("packing")) EXPECT_LE(phi, 0.75);
+  for (double phi : test::csv_columns(csv).at("packing")) EXPECT_LE(phi, 0.75);
 }
 
 TEST(DemCli, AFillThatStaysInTheHopperHasTheHoppersReferences) {
@@ -142,7 +126,7 @@ TEST(DemCli, AFillThatStaysInTheHopperHasTheHoppersReferences) {
   EXPECT_LT(s["packing"]["surface_height_m"].get<double>(), 0.0);
   EXPECT_TRUE(s["references"]["en1991"].contains("vertical_wall"));
   EXPECT_FALSE(s["references"]["en1991"].contains("slenderness"));
-  const auto cols = read_columns(slurp_file(out / "dem_layers.csv"));
+  const auto cols = test::csv_columns(slurp_file(out / "dem_layers.csv"));
   ASSERT_FALSE(cols.at("z_m").empty());
   double deepest = 0.0;
   for (double p : cols.at("p_hf_en1991_Pa")) deepest = std::max(deepest, p);
@@ -187,7 +171,7 @@ TEST(DemCli, HopperBandsCarryTheHopperReferences) {
   io::set_fill_height(ref, z_t);
   EXPECT_EQ(hs["en1991"]["filling"]["n"].get<double>(), ref.hopper->filling.n);
 
-  const auto cols = read_columns(slurp_file(out / "dem_layers.csv"));
+  const auto cols = test::csv_columns(slurp_file(out / "dem_layers.csv"));
   LayerProfile expected;
   for (std::size_t i = 0; i < cols.at("z_m").size(); ++i)
     expected.rows.push_back({0, cols.at("z_m")[i], 0, 0, 0});

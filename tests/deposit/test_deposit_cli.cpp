@@ -99,28 +99,6 @@ TEST(DepositCli, RunWritesEveryFileAndSameSeedSameBytes) {
   EXPECT_EQ(j["references"]["en1991"]["h_c_m"].get<double>(), j["model"]["surface_m"].get<double>());
 }
 
-namespace {
-
-std::vector<double> csv_column(const std::string& csv, const std::string& name) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream head(line);
-  int index = -1;
-  for (int i = 0; std::getline(head, cell, ','); ++i)
-    if (cell == name) index = i;
-  std::vector<double> out;
-  if (index < 0) return out;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (int i = 0; std::getline(row, cell, ','); ++i)
-      if (i == index) out.push_back(std::stod(cell));
-  }
-  return out;
-}
-
-}  // namespace
-
 // Issue 16: equal spheres pack at most at 0.7405; the top band used to take
 // the grains above the equivalent surface into its volume (0.82 with 3,000
 // grains, 0.907 with 20,000), and a fit with R^2 = 0.016 was printed as
@@ -132,7 +110,7 @@ TEST(DepositCli, NoBandPacksDenserThanSpheresCanAndNoMeaninglessFit) {
                               "/configs/goda_ebert.ini --set deposit.grains=3000 --out " + out.string(),
                           "goda3000");
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto phi = csv_column(slurp_file(out / "deposit_layers.csv"), "packing_fraction");
+  const auto phi = silo::test::csv_columns(slurp_file(out / "deposit_layers.csv")).at("packing_fraction");
   ASSERT_GT(phi.size(), 3u);
   for (std::size_t k = 0; k < phi.size(); ++k) EXPECT_LE(phi[k], 0.75) << "band " << k;
   EXPECT_GT(phi[phi.size() / 2], 0.5);  // a real packing inside

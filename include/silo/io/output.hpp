@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +32,11 @@ void write_stream_atomic(const std::filesystem::path& path, const std::function<
 // stable from run to run).
 std::string profile_csv(const LayerProfile& profile);
 void write_profile_csv(std::ostream& out, const LayerProfile& profile);
+
+// A CSV that silo wrote, as columns by name, each as long as the rows: '#'
+// lines (an invalid run's mark, io/validity.hpp) are skipped. Throws
+// InputError naming `origin` for a cell that is not a number.
+std::map<std::string, std::vector<double>> csv_columns(const std::string& text, const std::string& origin);
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j);
 
