@@ -15,7 +15,9 @@ namespace silo::cli {
 
 struct CommonOptions {
   std::string command;
-  std::filesystem::path config_path;
+  // --config, repeatable: merged in order, a later file's key wins (each
+  // value keeps the file:line it came from).
+  std::vector<std::filesystem::path> config_paths;
   std::vector<std::string> sets;  // "section.key=value"
   std::filesystem::path out_dir = "out";
   std::optional<std::uint64_t> seed;
@@ -39,8 +41,9 @@ const std::vector<Command>& commands();
 // help. Throws InputError on bad options.
 std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, char** argv);
 
-// Reads the INI file (Boost.Program_options syntax, line numbers kept for
-// messages) and applies --set overrides. Throws InputError.
+// Reads the INI files in order (Boost.Program_options syntax, line numbers
+// kept for messages; a later file's key replaces an earlier one's) and
+// applies --set overrides. Throws InputError.
 io::RawConfig read_raw_config(const CommonOptions& opts);
 
 // read_raw_config + io::build_config; warns of values outside their

@@ -59,15 +59,17 @@ std::map<std::string, int> scan_lines(const std::string& text, const std::string
 
 }  // namespace
 
-io::RawConfig read_raw_config(const CommonOptions& opts) {
-  io::RawConfig raw;
-  raw.file = opts.config_path.string();
-  std::ifstream in(opts.config_path);
-  if (!in) throw InputError("--config " + raw.file + ": cannot open the file");
+namespace {
+
+// One file's keys into `raw`, over those of the files before it.
+void read_file(io::RawConfig& raw, const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw InputError("--config " + file + ": cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  const auto line_of = scan_lines(text, raw.file);
+  const auto line_of = scan_lines(text, file);
 
   po::options_description desc;
   for (const auto& k : io::known_keys()) desc.add_options()(k.key, po::value<std::string>());
@@ -78,11 +80,21 @@ io::RawConfig read_raw_config(const CommonOptions& opts) {
     const auto parsed = po::parse_config_file(stream, desc, /*allow_unregistered=*/true);
     for (const auto& o : parsed.options) {
       const auto it = line_of.find(o.string_key);
-      const std::string origin = raw.file + ":" + (it == line_of.end() ? "?" : std::to_string(it->second));
+      const std::string origin = file + ":" + (it == line_of.end() ? "?" : std::to_string(it->second));
       raw.set(o.string_key, o.value.empty() ? std::string() : o.value.front(), origin);
     }
   } catch (const po::error& e) {
-    throw InputError("--config " + raw.file + ": " + e.what());
+    throw InputError("--config " + file + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+io::RawConfig read_raw_config(const CommonOptions& opts) {
+  io::RawConfig raw;
+  for (const auto& path : opts.config_paths) {
+    raw.file += (raw.file.empty() ? "" : " + ") + path.string();
+    read_file(raw, path);
   }
   for (const auto& s : opts.sets) {
     const auto eq = s.find('=');
@@ -107,12 +119,15 @@ io::Config load_config(const CommonOptions& opts) {
 std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, char** argv) {
   CommonOptions o;
   o.command = cmd.name;
-  std::string config, out = "out", resume;
+  std::vector<std::string> configs;
+  std::string out = "out", resume;
   std::uint64_t seed = 0;
   int threads = 0;
   po::options_description desc(std::string("silo ") + cmd.name + " " + cmd.args + "\n  " + cmd.summary +
                                "\n\nOptions");
-  desc.add_options()("help,h", "this help")("config,c", po::value<std::string>(&config), "config file (INI)")(
+  desc.add_options()("help,h", "this help")(
+      "config,c", po::value<std::vector<std::string>>(&configs)->composing(),
+      "config file (INI); repeatable: merged in order, a later key wins")(
       "set", po::value<std::vector<std::string>>(&o.sets)->composing(),
       "override a config value: --set section.key=value (repeatable)")("out,o", po::value<std::string>(&out),
                                                                        "output directory (default out/)")(
@@ -141,9 +156,9 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
     std::cout << desc << "\n";
     return std::nullopt;
   }
-  if (config.empty())
+  if (configs.empty())
     throw InputError("--config FILE is required (see silo " + std::string(cmd.name) + " --help)");
-  o.config_path = config;
+  o.config_paths.assign(configs.begin(), configs.end());
   o.out_dir = out;
   if (vm.count("seed")) o.seed = seed;
   if (vm.count("resume")) {

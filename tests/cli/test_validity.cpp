@@ -100,3 +100,43 @@ TEST(Validity, ConfigUnitWeightIsTheReferencesAndTheModelsIsNamed) {
   EXPECT_EQ(summary(jout, "janssen")["references"]["en1991"]["gamma_u_N_m3"],
             summary(out, "ca")["references"]["en1991"]["gamma_u_N_m3"]);
 }
+
+// Issue 17: --config repeats, the files merge in order and a later key wins,
+// each value keeping the file:line it came from, in every command.
+TEST(ConfigMerge, LaterFilesWinAndOriginsAreKept) {
+  const auto base = silo::test::write_config("merge_base.ini",
+                                             "[silo]\nshape = square\nside = 0.1\nheight = 0.3\n"
+                                             "[material]\ngrain_diameter = 0.006\ndensity = 1150\n"
+                                             "friction_angle = 26.565\nwall_friction_angle = 20\n");
+  const auto over = silo::test::write_config("merge_over.ini", "# the second file\n[silo]\nheight = 0.2\n");
+  const auto out = scratch_dir("merge");
+  const auto r = run_silo(
+      "janssen --quiet --config " + base.string() + " --config " + over.string() + " --out " + out.string(),
+      "merge");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto in = summary(out, "janssen")["inputs"];
+  EXPECT_EQ(in["values"]["silo.height"]["value"], "0.2");
+  EXPECT_EQ(in["values"]["silo.height"]["origin"], over.string() + ":3");
+  EXPECT_EQ(in["values"]["silo.side"]["origin"], base.string() + ":3");
+  EXPECT_EQ(in["config_file"], base.string() + " + " + over.string());
+  // The other order: the first file's height wins back.
+  const auto r2 = run_silo(
+      "janssen --quiet --config " + over.string() + " --config " + base.string() + " --out " + out.string(),
+      "merge2");
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  EXPECT_EQ(summary(out, "janssen")["inputs"]["values"]["silo.height"]["value"], "0.3");
+  // A bad value in the second file is named with its own file and line.
+  const auto bad = silo::test::write_config("merge_bad.ini", "[material]\n\ndensity = heavy\n");
+  const auto b = run_silo(
+      "ca --config " + base.string() + " --config " + bad.string() + " --out " + out.string(), "merge_bad");
+  EXPECT_EQ(b.status, 2) << b.err;
+  EXPECT_NE(b.err.find("material.density = 'heavy' (" + bad.string() + ":3)"), std::string::npos) << b.err;
+  // An unknown key in the second file is refused, exit 2.
+  const auto unknown = silo::test::write_config("merge_unknown.ini", "[ca]\nrulez = random\n");
+  const auto u =
+      run_silo("ca --config " + base.string() + " --config " + unknown.string() + " --out " + out.string(),
+               "merge_unknown");
+  EXPECT_EQ(u.status, 2) << u.err;
+  EXPECT_NE(u.err.find("ca.rulez"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find(unknown.string() + ":2"), std::string::npos) << u.err;
+}
