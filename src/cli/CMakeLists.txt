@@ -10,7 +10,8 @@ add_executable(silo
   cmd_dem.cpp
   dem_outputs.cpp
   cmd_deposit.cpp
-  cmd_calibrate.cpp)
+  cmd_calibrate.cpp
+  cmd_compare.cpp)
 target_link_libraries(silo PRIVATE silo::io silo::calibrate Boost::program_options silo_warnings)
 # The binary sits at build/<type>/bin/silo, where README and tools/ expect it.
 set_target_properties(silo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -23,6 +23,7 @@ struct CommonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> threads;
   bool quiet = false;
+  bool no_dem = false;                // compare --no-dem
   bool allow_invalid = false;         // --allow-unsettled: exit 0 for an invalid result
   bool resume = false;                // --resume [FILE]
   std::filesystem::path resume_file;  // empty: the newest checkpoint in out_dir
@@ -48,6 +49,9 @@ io::RawConfig read_raw_config(const CommonOptions& opts);
 
 // read_raw_config + io::build_config; warns of values outside their
 // plausible ranges (io::range_warnings), once per run, whatever --quiet says.
+// One INI file's keys into `raw`, over those already there (origins file:line).
+void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path);
+
 io::Config load_config(const CommonOptions& opts);
 
 // "silo COMMAND: warning: MESSAGE" on stderr.
@@ -68,5 +72,6 @@ int run_ensemble(const CommonOptions& opts);
 int run_dem(const CommonOptions& opts);
 int run_deposit(const CommonOptions& opts);
 int run_calibrate(const CommonOptions& opts);
+int run_compare(const CommonOptions& opts);
 
 }  // namespace silo::cli

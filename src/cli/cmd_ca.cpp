@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli.hpp"
+#include "model_run.hpp"
 #include "report.hpp"
 #include "silo/ca/ensemble.hpp"
 #include "silo/common/error.hpp"
@@ -30,9 +31,8 @@ struct Prepared {
 
 // Validates everything (config, [ca], [ensemble] where asked) before the
 // lattice is built, so bad input fails fast.
-Prepared prepare(const CommonOptions& opts, bool ensemble) {
+Prepared prepare(const CommonOptions& opts, io::Config c, bool ensemble) {
   const auto t0 = Clock::now();
-  io::Config c = load_config(opts);
   io::require_flat_floor(c, "the lattice automaton");
   io::CaSetup s = io::read_ca_setup(c, ensemble ? ca::Rule::random : ca::Rule::normal);
   if (ensemble) {
@@ -119,9 +119,9 @@ void write_floor_csv(std::ostream& out, const ca::CaResult& r) {
 
 }  // namespace
 
-int run_ca(const CommonOptions& opts) {
+ModelRun run_ca_files(const CommonOptions& opts, const io::Config& config) {
   const auto t0 = Clock::now();
-  Prepared p = prepare(opts, false);
+  Prepared p = prepare(opts, config, false);
   ca::CaRunOptions ro;
   ro.seed = opts.seed.value_or(1);
   const auto t_run = Clock::now();
@@ -180,12 +180,14 @@ int run_ca(const CommonOptions& opts) {
           r.counters.max_relax_factor, static_cast<long long>(r.counters.infeasible));
     std::printf("wrote %s/ca_layers.csv, ca_floor.csv, ca_summary.json\n", opts.out_dir.c_str());
   }
-  return 0;
+  return ModelRun{std::move(prof), std::move(s), {}};
 }
 
-int run_ensemble(const CommonOptions& opts) {
+int run_ca(const CommonOptions& opts) { return finish(opts, run_ca_files(opts, load_config(opts)).validity); }
+
+ModelRun run_ensemble_files(const CommonOptions& opts, const io::Config& config) {
   const auto t0 = Clock::now();
-  Prepared p = prepare(opts, true);
+  Prepared p = prepare(opts, config, true);
   const io::EnsembleSetup e = io::read_ensemble_setup(p.config);
   ca::EnsembleOptions eo;
   eo.runs = e.runs;
@@ -233,7 +235,11 @@ int run_ensemble(const CommonOptions& opts) {
         "%s/ensemble_layers.csv\n",
         e.runs, ca::to_string(p.setup.params.rule), eo.threads, run_s, s["site_updates_per_s"].get<double>(),
         opts.out_dir.c_str());
-  return 0;
+  return ModelRun{std::move(prof), std::move(s), {}};
+}
+
+int run_ensemble(const CommonOptions& opts) {
+  return finish(opts, run_ensemble_files(opts, load_config(opts)).validity);
 }
 
 }  // namespace silo::cli

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "cli.hpp"
-#include "dem_run.hpp"
+#include "model_run.hpp"
 #include "report.hpp"
 #include "silo/calibrate/calibration.hpp"
 #include "silo/common/error.hpp"
@@ -101,7 +101,7 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
   dem_opts.command = "dem";
   dem_opts.out_dir = opts.out_dir / "dem";
   dem_opts.resume = false;
-  const DemRun run = run_dem_files(dem_opts, c);
+  const ModelRun run = run_dem_files(dem_opts, c);
   return reference_from(run.profile, slurp(dem_opts.out_dir / "dem_layers.csv"), run.summary,
                         "the DEM run in " + dem_opts.out_dir.string());
 }
@@ -135,9 +135,8 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
 
 }  // namespace
 
-int run_calibrate(const CommonOptions& opts) {
+io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
-  const io::Config c = load_config(opts);
   io::require_flat_floor(c, "the calibrated lattice automaton");
   io::CaSetup setup = io::read_ca_setup(c, ca::Rule::random);
   const int runs = io::read_int(c.raw, "calibrate.runs", 32);
@@ -160,7 +159,7 @@ int run_calibrate(const CommonOptions& opts) {
   if (!validity.valid()) {  // no fit on a reference that is not one
     validity.add_to(s);
     io::write_json_atomic(opts.out_dir / "calibration.json", s);
-    return finish(opts, validity);
+    return validity;
   }
 
   // The CA fills to the DEM's height and carries the DEM bed's weight.
@@ -217,7 +216,11 @@ int run_calibrate(const CommonOptions& opts) {
     std::printf("wrote %s/%scalibration.json\n", opts.out_dir.c_str(),
                 validity.valid() ? "calibration.ini, " : "");
   }
-  return finish(opts, validity);
+  return validity;
+}
+
+int run_calibrate(const CommonOptions& opts) {
+  return finish(opts, calibrate_files(opts, load_config(opts)));
 }
 
 }  // namespace silo::cli

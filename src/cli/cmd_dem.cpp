@@ -13,7 +13,7 @@
 
 #include "cli.hpp"
 #include "dem_outputs.hpp"
-#include "dem_run.hpp"
+#include "model_run.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
 #include "silo/dem/discharge.hpp"
@@ -145,7 +145,7 @@ io::Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, do
 
 }  // namespace
 
-DemRun run_dem_files(const CommonOptions& opts, const io::Config& c) {
+ModelRun run_dem_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
   const dem::DemParams p = io::read_dem_params(c);
   io::ensure_output_dir(opts.out_dir);
@@ -343,7 +343,7 @@ DemRun run_dem_files(const CommonOptions& opts, const io::Config& c) {
                 p.discharge_at_s ? ", dem_discharge.csv" : "",
                 vtk.frames() ? ", dem_grains.pvd + dem_grains_*.vtp" : "");
   }
-  return DemRun{std::move(profile), std::move(s), validity, fit};
+  return ModelRun{std::move(profile), std::move(s), validity};
 }
 
 int run_dem(const CommonOptions& opts) {

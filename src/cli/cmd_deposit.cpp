@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "model_run.hpp"
 #include "report.hpp"
 #include "silo/deposit/analysis.hpp"
 #include "silo/deposit/depositor.hpp"
@@ -46,9 +47,8 @@ io::PointCloud grains_cloud(const deposit::Packing& pk, const deposit::ForceResu
 
 }  // namespace
 
-int run_deposit(const CommonOptions& opts) {
+ModelRun run_deposit_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
-  const io::Config c = load_config(opts);
   io::require_flat_floor(c, "the deposition model");
   const io::DepositSetup setup = io::read_deposit_setup(c);
   io::ensure_output_dir(opts.out_dir);
@@ -165,7 +165,11 @@ int run_deposit(const CommonOptions& opts) {
         "%s\n",
         c.output.vtk ? ", deposit_grains.vtk" : "", opts.out_dir.c_str());
   }
-  return 0;
+  return ModelRun{std::move(profile), std::move(s), {}};
+}
+
+int run_deposit(const CommonOptions& opts) {
+  return finish(opts, run_deposit_files(opts, load_config(opts)).validity);
 }
 
 }  // namespace silo::cli

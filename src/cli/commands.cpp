@@ -12,6 +12,8 @@ const std::vector<Command>& commands() {
       {"dem", "--config FILE [options]", "DEM filling: settle grains in the silo, wall loads per band",
        run_dem},
       {"deposit", "--config FILE [options]", "sequential deposition + back-propagated forces", run_deposit},
+      {"compare", "--config FILE [options]", "every model on one silo: one table, agreement with the DEM",
+       run_compare},
       {"calibrate", "--config FILE [options]", "fit the lattice automaton to the DEM: calibration.ini",
        run_calibrate},
       {"check", "--config FILE", "validate the config and print the derived geometry", run_check},

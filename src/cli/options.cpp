@@ -59,10 +59,7 @@ std::map<std::string, int> scan_lines(const std::string& text, const std::string
 
 }  // namespace
 
-namespace {
-
-// One file's keys into `raw`, over those of the files before it.
-void read_file(io::RawConfig& raw, const std::filesystem::path& path) {
+void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);
   if (!in) throw InputError("--config " + file + ": cannot open the file");
@@ -88,13 +85,11 @@ void read_file(io::RawConfig& raw, const std::filesystem::path& path) {
   }
 }
 
-}  // namespace
-
 io::RawConfig read_raw_config(const CommonOptions& opts) {
   io::RawConfig raw;
   for (const auto& path : opts.config_paths) {
     raw.file += (raw.file.empty() ? "" : " + ") + path.string();
-    read_file(raw, path);
+    merge_config_file(raw, path);
   }
   for (const auto& s : opts.sets) {
     const auto eq = s.find('=');
@@ -135,6 +130,8 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
       "threads", po::value<int>(&threads), "worker threads (default: all cores)")(
       "resume", po::value<std::string>(&resume)->implicit_value(""),
       "continue from a checkpoint: --resume (the newest in --out) or --resume FILE (silo dem)")(
+      "no-dem", po::bool_switch(&o.no_dem),
+      "silo compare: no DEM; the calibrated CA takes compare.calibration (or is left out)")(
       "allow-unsettled", po::bool_switch(&o.allow_invalid),
       "exit 0 for a finished run whose result is not valid (a DEM bed that did not settle); the files "
       "still say so")("quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");

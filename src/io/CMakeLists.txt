@@ -8,6 +8,7 @@ add_library(silo_io
   vtk.cpp
   references.cpp
   summary.cpp
+  comparison.cpp
   ca_config.cpp
   dem_config.cpp
   deposit_config.cpp)

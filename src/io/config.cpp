@@ -4,6 +4,10 @@
 
 #include "silo/io/config.hpp"
 
+#include <cctype>
+
+#include "silo/io/output.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -259,6 +263,37 @@ void require_flat_floor(const Config& c, const char* model) {
       describe(c.raw, "silo.hopper_height") + ", " + describe(c.raw, "silo.hopper_outlet") + ": " + model +
       " models a flat floor only, not a hopper; run silo dem for the hopper, or remove "
       "silo.hopper_height and silo.hopper_outlet to compute the vertical walls over a flat floor");
+}
+
+RawConfig scale_lengths(const RawConfig& raw, double s) {
+  static const char* const lengths[] = {
+      "silo.diameter",       "silo.width",        "silo.depth",    "silo.side",          "silo.height",
+      "silo.outlet_size",    "silo.outlet_depth", "silo.outlet_x", "silo.outlet_y",      "silo.hopper_height",
+      "silo.hopper_outlet",  "ca.heap_x",         "ca.heap_y",     "deposit.fill_x",     "deposit.fill_y",
+      "deposit.fill_height", "dem.fill_x",        "dem.fill_y",    "dem.inlet_diameter", "dem.insert_height",
+      "dem.band_height"};
+  RawConfig out = raw;
+  const std::string why = " scaled by " + format_double(s) + " (the geometrically similar silo)";
+  for (const char* key : lengths) {
+    const RawValue* v = raw.find(key);
+    if (!v) continue;
+    out.set(key, format_double(s * read_double(raw, key, 0.0)), v->origin + why);
+  }
+  if (const RawValue* v = raw.find("silo.vertices")) {
+    std::string text, number;
+    for (char ch : v->value + ' ') {
+      if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+' || ch == 'e' ||
+          ch == 'E') {
+        number += ch;
+        continue;
+      }
+      if (!number.empty()) text += format_double(s * std::stod(number));
+      number.clear();
+      if (ch != '"') text += ch;
+    }
+    out.set("silo.vertices", text.substr(0, text.size() - 1), v->origin + why);
+  }
+  return out;
 }
 
 UnitWeight reference_unit_weight(const Config& c, double packing_fraction) {

@@ -57,6 +57,13 @@ std::string describe(const RawConfig& raw, const std::string& key);
 // keys, rather than computed silently as a flat-floored box (issue 16).
 void require_flat_floor(const Config& c, const char* model);
 
+// The geometrically similar silo (issue 17's coarsening): every length of the
+// silo and of the positions the models take (fill points, the heap's apex,
+// fill and insertion heights) times s, the grains and the material kept.
+// Each scaled value's origin says so. Keys that count grains or layers are
+// the caller's to set.
+RawConfig scale_lengths(const RawConfig& raw, double s);
+
 // Bulk unit weight for the Janssen reference and how it was chosen.
 struct UnitWeight {
   double gamma_N_m3 = 0.0;

@@ -1,0 +1,322 @@
+// `silo compare`: every model on one silo (issue 17, DESIGN §7). Runs the
+// references, the CA (deterministic rule), an ensemble (stochastic rule), the
+// deposition model, the DEM (the reference) and the calibrated CA, each into
+// its own subdirectory of --out with its own command's files, then writes
+// compare_layers.csv and compare_summary.json. A silo too large for a model
+// at the real grain size runs as the geometrically similar silo (every
+// length times s, the grains kept) and is compared in p / (gamma A/U)
+// against z / (A/U) (io/comparison.hpp).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "cli.hpp"
+#include "model_run.hpp"
+#include "report.hpp"
+#include "silo/calibrate/calibration.hpp"
+#include "silo/common/error.hpp"
+#include "silo/io/ca_config.hpp"
+#include "silo/io/comparison.hpp"
+#include "silo/io/output.hpp"
+#include "silo/io/references.hpp"
+#include "silo/reference/janssen.hpp"
+#include "silo/reference/janssen_fit.hpp"
+
+namespace silo::cli {
+namespace {
+
+struct Budget {
+  std::int64_t dem_grains = 20000;
+  std::int64_t deposit_grains = 20000;
+  double ca_seconds = 5.0;
+  int ensemble_runs = 32;
+};
+
+Budget read_budget(const io::Config& c) {
+  Budget b;
+  const auto& raw = c.raw;
+  b.dem_grains = io::read_int(raw, "compare.dem_grains", 20000);
+  if (b.dem_grains < 100 || b.dem_grains > 10000000)
+    throw InputError(io::describe(raw, "compare.dem_grains") + ": must be in [100, 1e7]");
+  b.deposit_grains = io::read_int(raw, "compare.deposit_grains", 20000);
+  if (b.deposit_grains < 100 || b.deposit_grains > 100000000)
+    throw InputError(io::describe(raw, "compare.deposit_grains") + ": must be in [100, 1e8]");
+  b.ca_seconds = io::read_double(raw, "compare.ca_seconds", 5.0);
+  if (!(b.ca_seconds > 0.0 && b.ca_seconds <= 1e5))
+    throw InputError(io::describe(raw, "compare.ca_seconds") + ": must be in (0, 1e5] s");
+  b.ensemble_runs = io::read_int(raw, "compare.ensemble_runs", 32);
+  if (b.ensemble_runs < 2 || b.ensemble_runs > 100000)
+    throw InputError(io::describe(raw, "compare.ensemble_runs") + ": must be in [2, 1e5]");
+  return b;
+}
+
+// Grains filling the silo to its wall top at a poured packing of 0.6.
+double grains_to_fill(const io::Config& c) {
+  const double d = c.material.grain_diameter_m;
+  return c.silo.section.area_m2() * c.silo.height_m * 0.6 / (pi * d * d * d / 6.0);
+}
+
+// The scale at which a model's cost, growing as size^3, is `budget / cost`
+// of the real silo's: 1 if the real silo fits.
+double scale_for(double cost, double budget) { return cost <= budget ? 1.0 : std::cbrt(budget / cost); }
+
+io::Config scaled(const io::Config& c, double s,
+                  const std::vector<std::pair<std::string, std::string>>& sets) {
+  io::RawConfig raw = s == 1.0 ? c.raw : io::scale_lengths(c.raw, s);
+  for (const auto& [k, v] : sets) raw.set(k, v, "silo compare");
+  return io::build_config(raw);
+}
+
+CommonOptions sub(const CommonOptions& opts, const char* command) {
+  CommonOptions o = opts;
+  o.command = command;
+  o.out_dir = opts.out_dir / command;
+  o.resume = false;
+  o.quiet = true;
+  io::ensure_output_dir(o.out_dir);
+  return o;
+}
+
+struct Entry {
+  io::ModelProfile model;
+  nlohmann::json summary;  // the model's own summary
+  io::Validity validity;
+  double seconds = 0.0;
+  double d_m = 0.0;
+  double wall_fraction = 0.0;
+  double packing = 0.0;
+};
+
+Entry entry(const std::string& name, ModelRun&& run, const io::Config& ran_on, double s, double gamma,
+            double seconds, double packing, double wall_fraction) {
+  Entry e;
+  e.model.name = name;
+  e.model.profile = std::move(run.profile);
+  e.model.scale = s;
+  e.model.hydraulic_radius_m = ran_on.silo.section.hydraulic_radius_m();
+  e.model.gamma_N_m3 = gamma;
+  e.summary = std::move(run.summary);
+  e.validity = run.validity;
+  e.seconds = seconds;
+  e.d_m = ran_on.material.grain_diameter_m;
+  e.packing = packing;
+  e.wall_fraction = wall_fraction;
+  return e;
+}
+
+// The references at the real silo: Janssen with mean values and EN 1991-4's
+// filling loads, the config's unit weight.
+std::vector<Entry> references(const io::Config& c) {
+  const auto ref = io::make_reference_setup(c, c.reference.packing_fraction, io::UnitWeightBasis::config);
+  LayerProfile p;
+  const int n = 200;
+  for (int i = 1; i <= n; ++i) {
+    const double z = c.silo.height_m * i / n;
+    const auto j = reference::janssen(ref.janssen, z);
+    p.rows.push_back({i, z, j.p_v_Pa, j.p_h_Pa, j.p_w_Pa});
+  }
+  io::add_reference_columns(p, ref);
+  LayerProfile en = p;
+  for (std::size_t i = 0; i < en.rows.size(); ++i) {
+    en.rows[i].p_v_Pa = p.extra_columns.at("p_vf_en1991_Pa")[i];
+    en.rows[i].p_h_Pa = p.extra_columns.at("p_hf_en1991_Pa")[i];
+    en.rows[i].p_w_Pa = p.extra_columns.at("p_wf_en1991_Pa")[i];
+  }
+  const double gamma = ref.gamma.gamma_N_m3, R = c.silo.section.hydraulic_radius_m();
+  std::vector<Entry> out;
+  for (auto [name, prof] : {std::pair{"janssen", p}, std::pair{"en1991", en}}) {
+    Entry e;
+    e.model = {name, prof, 1.0, R, gamma, {}};
+    e.packing = c.reference.packing_fraction;
+    e.d_m = c.material.grain_diameter_m;
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+double json_or(const nlohmann::json& j, std::initializer_list<const char*> path, double fallback) {
+  const nlohmann::json* p = &j;
+  for (const char* k : path) {
+    if (!p->contains(k)) return fallback;
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : fallback;
+}
+
+nlohmann::json model_json(const Entry& e, double real_R, double mu_w) {
+  // The Janssen fit of the model's p_h at the real silo (its dimensionless
+  // profile at the real A/U).
+  std::vector<double> z, ph;
+  const double k = real_R / e.model.hydraulic_radius_m;
+  for (const auto& r : e.model.profile.rows) {
+    z.push_back(r.z_m * k);
+    ph.push_back(r.p_h_Pa * k);
+  }
+  const auto fit = reference::fit_janssen(z, ph, mu_w, real_R);
+  return {{"scale", e.model.scale},
+          {"grain_diameter_m", e.d_m},
+          {"hydraulic_radius_m", e.model.hydraulic_radius_m},
+          {"unit_weight_N_m3", e.model.gamma_N_m3},
+          {"packing", e.packing},
+          {"seconds", e.seconds},
+          {"wall_fraction", e.wall_fraction},
+          {"mobilised_wall_friction", io::deep_ratio(e.model.profile, true)},
+          {"K_deep", io::deep_ratio(e.model.profile, false)},
+          {"fit", fit_json(fit)},
+          {"valid", e.validity.valid()},
+          {"invalid_reasons", e.validity.reasons}};
+}
+
+}  // namespace
+
+int run_compare(const CommonOptions& opts) {
+  const auto t0 = Clock::now();
+  const io::Config c = load_config(opts);
+  io::require_flat_floor(c, "silo compare (its CA and deposition model)");
+  const Budget b = read_budget(c);
+  io::ensure_output_dir(opts.out_dir);
+  const double R = c.silo.section.hydraulic_radius_m();
+  const double d = c.material.grain_diameter_m;
+  std::vector<Entry> models = references(c);
+
+  // The CA: a run costs sites x layers updates (~5e7 a second for `random`).
+  const double h = d * std::sqrt(2.0 / 3.0);
+  const double updates = c.silo.section.area_m2() / (0.866 * d * d) * (c.silo.height_m / h);
+  const double s_ca = scale_for(updates, b.ca_seconds * 5e7);
+  auto run_ca_model = [&](const char* name, const char* command, const io::Config& cc, bool ensemble) {
+    const auto t = Clock::now();
+    const CommonOptions o = sub(opts, command);
+    ModelRun run = ensemble ? run_ensemble_files(o, cc) : run_ca_files(o, cc);
+    const double phi = run.summary["references"]["packing_fraction"];
+    const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
+    return entry(name, std::move(run), cc, s_ca, cc.material.density_kg_m3 * gravity_m_s2 * phi,
+                 seconds_since(t), phi, wall);
+  };
+  models.push_back(run_ca_model("ca", "ca", scaled(c, s_ca, {}), false));
+  const std::string runs = std::to_string(b.ensemble_runs);
+  Entry ens = run_ca_model("ensemble", "ensemble", scaled(c, s_ca, {{"ensemble.runs", runs}}), true);
+  {
+    const auto& cols = ens.model.profile.extra_order;
+    std::vector<std::string> q;
+    for (const auto& name : cols)
+      if (name.rfind("p_h_q", 0) == 0) q.push_back(name);
+    if (q.size() >= 2) {
+      ens.model.extra = {{q.front(), "p_h_ensemble_" + q.front().substr(4, q.front().size() - 7)},
+                         {q.back(), "p_h_ensemble_" + q.back().substr(4, q.back().size() - 7)}};
+    }
+  }
+  models.push_back(std::move(ens));
+
+  // The deposition model: a grain costs about 1e-5 s.
+  const double n_fill = grains_to_fill(c);
+  const double s_dep = scale_for(n_fill, double(b.deposit_grains));
+  {
+    const io::Config cd =
+        scaled(c, s_dep,
+               {{"deposit.fill_height", io::format_double(s_dep * c.silo.height_m)},
+                {"deposit.grains", std::to_string(std::int64_t(2 * n_fill * s_dep * s_dep * s_dep) + 100)}});
+    const auto t = Clock::now();
+    ModelRun run = run_deposit_files(sub(opts, "deposit"), cd);
+    const double phi = run.summary["bulk"]["packing_fraction"];
+    const double wall = json_or(run.summary, {"totals", "wall_vertical_N"}, 0.0) /
+                        json_or(run.summary, {"totals", "weight_N"}, 1.0);
+    models.push_back(entry("deposit", std::move(run), cd, s_dep,
+                           cd.material.density_kg_m3 * gravity_m_s2 * phi, seconds_since(t), phi, wall));
+  }
+
+  // The DEM, the reference.
+  std::size_t reference = 0;  // Janssen, without a DEM
+  const double s_dem = scale_for(n_fill, double(b.dem_grains));
+  if (!opts.no_dem) {
+    std::vector<std::pair<std::string, std::string>> sets;
+    if (!io::has_key(c.raw, "dem.grains"))
+      sets.emplace_back("dem.grains", std::to_string(std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem)));
+    const io::Config cm = scaled(c, s_dem, sets);
+    const auto t = Clock::now();
+    ModelRun run = run_dem_files(sub(opts, "dem"), cm);
+    const double phi = run.summary["packing"]["bulk"];
+    const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
+    models.push_back(entry("dem", std::move(run), cm, s_dem, cm.material.density_kg_m3 * gravity_m_s2 * phi,
+                           seconds_since(t), phi, wall));
+    reference = models.size() - 1;
+  }
+
+  // The calibrated CA: compare.calibration's fragment, else one fitted now
+  // to the DEM on the DEM's silo (calibrate/); either way merged over the
+  // config and run as an ensemble at the CA's scale.
+  std::filesystem::path fragment;
+  nlohmann::json calibration = {{"source", "none: give compare.calibration, or let the DEM run"}};
+  if (io::has_key(c.raw, "compare.calibration")) {
+    fragment = io::read_word(c.raw, "compare.calibration", "");
+    calibration = {{"source", io::describe(c.raw, "compare.calibration")}};
+  } else if (!opts.no_dem) {
+    io::RawConfig raw = io::scale_lengths(c.raw, s_dem);
+    raw.set("calibrate.dem_run", (opts.out_dir / "dem").string(), "silo compare");
+    const CommonOptions o = sub(opts, "calibrate");
+    const io::Validity v = calibrate_files(o, io::build_config(raw));
+    calibration = {{"source", "fitted to the DEM of this comparison"}, {"directory", o.out_dir.string()}};
+    if (v.valid()) fragment = o.out_dir / "calibration.ini";
+    for (const auto& why : v.reasons) calibration["not_valid"].push_back(why);
+  }
+  if (!fragment.empty()) {
+    io::RawConfig raw = c.raw;
+    merge_config_file(raw, fragment);
+    models.push_back(run_ca_model("ca_calibrated", "ca_calibrated",
+                                  scaled(io::build_config(raw), s_ca, {{"ensemble.runs", runs}}), true));
+  }
+
+  const io::ComparisonTable table = io::compare_profiles(
+      [&] {
+        std::vector<io::ModelProfile> v;
+        for (const auto& e : models) v.push_back(e.model);
+        return v;
+      }(),
+      R, reference);
+
+  nlohmann::json s = summary_header("compare", c, io::make_reference_setup(c, c.reference.packing_fraction));
+  const std::string ref_name = models[reference].model.name;
+  s["reference_model"] = ref_name;
+  s["depth_range"] = {{"z_over_R_from", table.zeta_from}, {"z_over_R_to", table.zeta_to}};
+  s["form"] =
+      "p / (gamma A/U) against z / (A/U), each model's gamma its own packing's; pressures in Pa at the real "
+      "silo's A/U with that gamma";
+  nlohmann::json per = nlohmann::json::object();
+  io::Validity validity;
+  for (const auto& e : models) {
+    nlohmann::json j = model_json(e, R, c.material.mu_w());
+    if (e.model.name != ref_name)
+      j["against_" + ref_name] = io::agreement_json(table, e.model.name, ref_name);
+    per[e.model.name] = j;
+    for (const auto& why : e.validity.reasons) validity.reasons.push_back(e.model.name + ": " + why);
+  }
+  s["models"] = per;
+  s["calibration"] = calibration;
+  s["elapsed_s"] = seconds_since(t0);
+  validity.add_to(s);
+  io::write_file_atomic(opts.out_dir / "compare_layers.csv",
+                        validity.csv_comment() + io::profile_csv(table.table));
+  io::write_json_atomic(opts.out_dir / "compare_summary.json", s);
+  if (!opts.quiet) {
+    std::printf("compare: %zu models on z/(A/U) = %.3g .. %.3g, against %s, in %.3g s\n", models.size(),
+                table.zeta_from, table.zeta_to, ref_name.c_str(), s["elapsed_s"].get<double>());
+    std::printf("%-14s %7s %9s %9s %9s %9s %8s\n", "model", "scale", "p_h/ref", "p_w/ref", "p_v/ref",
+                "rms p_h", "seconds");
+    for (const auto& e : models) {
+      const auto& j = per[e.model.name];
+      auto num = [&](const char* q, const char* k) {
+        const std::string key = "against_" + ref_name;
+        return j.contains(key) && j[key][q][k].is_number() ? j[key][q][k].get<double>() : 1.0;
+      };
+      std::printf("%-14s %7.3g %9.3f %9.3f %9.3f %9.3f %8.3g\n", e.model.name.c_str(), e.model.scale,
+                  num("p_h", "deep_ratio"), num("p_w", "deep_ratio"), num("p_v", "deep_ratio"),
+                  e.model.name == ref_name ? 0.0 : num("p_h", "rms_relative_to_max"), e.seconds);
+    }
+    std::printf(
+        "wrote %s/compare_layers.csv, compare_summary.json (each model's own files in its subdirectory)\n",
+        opts.out_dir.c_str());
+  }
+  return finish(opts, validity);
+}
+
+}  // namespace silo::cli
