@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "cli.hpp"
 #include "model_run.hpp"
@@ -29,7 +30,7 @@ namespace {
 struct Budget {
   std::int64_t dem_grains = 20000;
   std::int64_t deposit_grains = 20000;
-  double ca_seconds = 5.0;
+  double ca_seconds = 6.0;
   int ensemble_runs = 32;
 };
 
@@ -42,7 +43,7 @@ Budget read_budget(const io::Config& c) {
   b.deposit_grains = io::read_int(raw, "compare.deposit_grains", 20000);
   if (b.deposit_grains < 100 || b.deposit_grains > 100000000)
     throw InputError(io::describe(raw, "compare.deposit_grains") + ": must be in [100, 1e8]");
-  b.ca_seconds = io::read_double(raw, "compare.ca_seconds", 5.0);
+  b.ca_seconds = io::read_double(raw, "compare.ca_seconds", 6.0);
   if (!(b.ca_seconds > 0.0 && b.ca_seconds <= 1e5))
     throw InputError(io::describe(raw, "compare.ca_seconds") + ": must be in (0, 1e5] s");
   b.ensemble_runs = io::read_int(raw, "compare.ensemble_runs", 32);
@@ -180,10 +181,15 @@ int run_compare(const CommonOptions& opts) {
   const double d = c.material.grain_diameter_m;
   std::vector<Entry> models = references(c);
 
-  // The CA: a run costs sites x layers updates (~5e7 a second for `random`).
+  // The CA's budget covers all its runs: one of `normal` (~1e8 site updates
+  // a second) and two ensembles of `random` (~3e7 a second a thread on this
+  // machine, loaded), each run sites x layers updates.
   const double h = d * std::sqrt(2.0 / 3.0);
   const double updates = c.silo.section.area_m2() / (0.866 * d * d) * (c.silo.height_m / h);
-  const double s_ca = scale_for(updates, b.ca_seconds * 5e7);
+  const int threads =
+      opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const double s_per_update = 1.0 / 1e8 + 2.0 * b.ensemble_runs / (3e7 * threads);
+  const double s_ca = scale_for(updates * s_per_update, b.ca_seconds);
   auto run_ca_model = [&](const char* name, const char* command, const io::Config& cc, bool ensemble) {
     const auto t = Clock::now();
     const CommonOptions o = sub(opts, command);
@@ -229,9 +235,19 @@ int run_compare(const CommonOptions& opts) {
   std::size_t reference = 0;  // Janssen, without a DEM
   const double s_dem = scale_for(n_fill, double(b.dem_grains));
   if (!opts.no_dem) {
+    // Rain-filled by default (configs/compare_square.ini, cross-checked
+    // against LIGGGHTS: docs/validation.md): all grains in over 1 s at
+    // 2 m/s from under the rim, then settled; the config's [dem] keys win.
+    const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
     std::vector<std::pair<std::string, std::string>> sets;
-    if (!io::has_key(c.raw, "dem.grains"))
-      sets.emplace_back("dem.grains", std::to_string(std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem)));
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"dem.grains", std::to_string(grains)},
+                                                          {"dem.insert", "rain"},
+                                                          {"dem.rate", std::to_string(grains)},
+                                                          {"dem.insert_speed", "2"},
+                                                          {"dem.settle_time", "1.2"},
+                                                          {"dem.max_time", "3"}})
+      if (!io::has_key(c.raw, key)) sets.emplace_back(key, value);
     const io::Config cm = scaled(c, s_dem, sets);
     const auto t = Clock::now();
     ModelRun run = run_dem_files(sub(opts, "dem"), cm);
@@ -266,6 +282,21 @@ int run_compare(const CommonOptions& opts) {
                                   scaled(io::build_config(raw), s_ca, {{"ensemble.runs", runs}}), true));
   }
 
+  // A model with fewer than two depths below its surface has no profile to
+  // compare: left out of the table, and the comparison says so.
+  io::Validity validity;
+  std::erase_if(models, [&](const Entry& e) {
+    const auto depths = std::count_if(e.model.profile.rows.begin(), e.model.profile.rows.end(),
+                                      [](const LayerRow& row) { return row.z_m > 0.0; });
+    if (depths >= 2) return false;
+    validity.reasons.push_back(e.model.name + ": " + std::to_string(depths) +
+                               " depths below its surface, too few to compare; left out");
+    return true;
+  });
+  reference = 0;
+  for (std::size_t m = 0; m < models.size(); ++m)
+    if (models[m].model.name == "dem") reference = m;
+
   const io::ComparisonTable table = io::compare_profiles(
       [&] {
         std::vector<io::ModelProfile> v;
@@ -282,7 +313,6 @@ int run_compare(const CommonOptions& opts) {
       "p / (gamma A/U) against z / (A/U), each model's gamma its own packing's; pressures in Pa at the real "
       "silo's A/U with that gamma";
   nlohmann::json per = nlohmann::json::object();
-  io::Validity validity;
   for (const auto& e : models) {
     nlohmann::json j = model_json(e, R, c.material.mu_w());
     if (e.model.name != ref_name)
