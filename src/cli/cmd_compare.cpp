@@ -253,8 +253,12 @@ int run_compare(const CommonOptions& opts) {
     ModelRun run = run_dem_files(sub(opts, "dem"), cm);
     const double phi = run.summary["packing"]["bulk"];
     const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
-    models.push_back(entry("dem", std::move(run), cm, s_dem, cm.material.density_kg_m3 * gravity_m_s2 * phi,
-                           seconds_since(t), phi, wall));
+    Entry e = entry("dem", std::move(run), cm, s_dem, cm.material.density_kg_m3 * gravity_m_s2 * phi,
+                    seconds_since(t), phi, wall);
+    // A rectangular section's stress distribution factors (dem/measure.hpp).
+    for (const auto& name : e.model.profile.extra_order)
+      if (name.rfind("D_w", 0) == 0) e.model.ratios.emplace_back(name, name + "_dem");
+    models.push_back(std::move(e));
     reference = models.size() - 1;
   }
 

@@ -41,6 +41,14 @@ BandGeometry band_geometry(double area_m2, const Walls& walls) {
   BandGeometry g;
   g.area_m2 = area_m2;
   for (const SideFacet& f : walls.sides) g.perimeter_m += f.length_m;
+  g.rectangle = walls.sides.size() == 4;
+  if (!walls.sides.empty()) g.lo = g.hi = walls.sides.front().a;
+  for (const SideFacet& f : walls.sides) {
+    const Vec2 n = f.outward_normal;
+    g.rectangle = g.rectangle && (std::abs(n.x()) == 1.0 || std::abs(n.y()) == 1.0);
+    g.lo = g.lo.cwiseMin(f.a);
+    g.hi = g.hi.cwiseMax(f.a);
+  }
   if (walls.hopper.empty()) return g;
   g.hopper_height_m = -walls.floor_z_m;
   const HopperFacet& h0 = walls.hopper.front();
@@ -96,6 +104,13 @@ BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m) 
   }
   // Whole bands from the surface down; the remainder (< h) joins the last band,
   // so no band is thinner than h (a sliver at the floor would hold no centres).
+  if (g.rectangle) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) d = std::max(d, 2.0 * p.radius[i]);
+    b.wall_zones = true;
+    b.zone_lo = g.lo + Vec2(d, d);
+    b.zone_hi = g.hi - Vec2(d, d);
+  }
   b.bands = std::max(1, static_cast<int>(std::floor((b.surface_z_m - b.floor_z_m) / band_m + 1e-9)));
   for (int k = 0; k < b.bands; ++k) {
     const double z1 = b.surface_z_m - band_m * k, z0 = z1 - b.height_of(k);
@@ -108,8 +123,11 @@ BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m) 
 void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
   const auto nb = static_cast<std::size_t>(layout.bands);
   if (s.samples == 0) {
-    for (auto* v : {&s.wall_normal_N, &s.wall_vertical_N, &s.solid_m3, &s.s_xx, &s.s_yy, &s.s_zz})
+    for (auto* v :
+         {&s.wall_normal_N, &s.wall_vertical_N, &s.solid_m3, &s.s_xx, &s.s_yy, &s.s_zz, &s.v_wx, &s.v_wy})
       v->assign(nb, 0.0);
+    s.s_wx.assign(nb, {0.0, 0.0, 0.0});
+    s.s_wy.assign(nb, {0.0, 0.0, 0.0});
   }
   const Particles& p = engine.grains();
   const NeighbourLists& l = engine.lists();
@@ -125,6 +143,18 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
     s.s_yy[k] += rec.moment[i][1] + p.mass[i] * v.y() * v.y();
     s.s_zz[k] += rec.moment[i][2] + p.mass[i] * v.z() * v.z();
     s.solid_m3[k] += sphere_volume(p.radius[i]);
+    if (layout.wall_zones) {
+      const double m[3] = {rec.moment[i][0] + p.mass[i] * v.x() * v.x(),
+                           rec.moment[i][1] + p.mass[i] * v.y() * v.y(),
+                           rec.moment[i][2] + p.mass[i] * v.z() * v.z()};
+      const Vec3& x = p.pos[i];
+      auto add = [&](std::array<double, 3>& sum, double& vol) {
+        for (int c = 0; c < 3; ++c) sum[c] += m[c];
+        vol += sphere_volume(p.radius[i]);
+      };
+      if (x.x() < layout.zone_lo.x() || x.x() > layout.zone_hi.x()) add(s.s_wx[k], s.v_wx[k]);
+      if (x.y() < layout.zone_lo.y() || x.y() > layout.zone_hi.y()) add(s.s_wy[k], s.v_wy[k]);
+    }
     for (std::uint32_t e = l.wall_offset[i]; e < l.wall_offset[i + 1]; ++e) {
       const Vec3& f = l.wall_force[e];  // on the grain
       const std::size_t facet = l.wall_facet[e];
@@ -172,6 +202,22 @@ LayerProfile band_profile(const BandSums& s, const BandLayout& layout) {
   out.add_column("K_stress", k_stress);
   out.add_column("K_wall", k_wall);
   out.add_column("packing", packing);
+  if (!layout.wall_zones) return out;
+  const char* comp[3] = {"11", "22", "33"};
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> dx, dy;
+    for (int k = 0; k < layout.bands; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      const double all = (c == 0 ? s.s_xx[u] : c == 1 ? s.s_yy[u] : s.s_zz[u]) / s.solid_m3[u];
+      auto factor = [&](const std::array<double, 3>& m, double v) {
+        return v > 0.0 && all != 0.0 && std::isfinite(all) ? (m[c] / v) / all : std::nan("");
+      };
+      dx.push_back(factor(s.s_wx[u], s.v_wx[u]));
+      dy.push_back(factor(s.s_wy[u], s.v_wy[u]));
+    }
+    out.add_column(std::string("D_wx_") + comp[c], dx);
+    out.add_column(std::string("D_wy_") + comp[c], dy);
+  }
   return out;
 }
 

@@ -25,7 +25,7 @@ struct Dimensionless {
 Dimensionless dimensionless(const ModelProfile& m) {
   Dimensionless d;
   const double pref = m.gamma_N_m3 * m.hydraulic_radius_m;
-  d.pi.resize(3 + m.extra.size());
+  d.pi.resize(3 + m.extra.size() + m.ratios.size());
   for (std::size_t i = 0; i < m.profile.rows.size(); ++i) {
     const LayerRow& r = m.profile.rows[i];
     if (!(r.z_m > 0.0)) continue;
@@ -35,6 +35,8 @@ Dimensionless dimensionless(const ModelProfile& m) {
     d.pi[2].push_back(r.p_w_Pa / pref);
     for (std::size_t k = 0; k < m.extra.size(); ++k)
       d.pi[3 + k].push_back(m.profile.extra_columns.at(m.extra[k].first)[i] / pref);
+    for (std::size_t k = 0; k < m.ratios.size(); ++k)
+      d.pi[3 + m.extra.size() + k].push_back(m.profile.extra_columns.at(m.ratios[k].first)[i]);
   }
   return d;
 }
@@ -82,6 +84,12 @@ ComparisonTable compare_profiles(const std::vector<ModelProfile>& models, double
     }
     for (std::size_t e = 0; e < models[m].extra.size(); ++e)
       add(models[m].extra[e].second, dims[m].pi[3 + e]);
+    for (std::size_t e = 0; e < models[m].ratios.size(); ++e) {
+      const auto& pi = dims[m].pi[3 + models[m].extra.size() + e];
+      std::vector<double> v(zeta.size());
+      for (std::size_t k = 0; k < zeta.size(); ++k) v[k] = at(dims[m].zeta, pi, zeta[k]);
+      t.table.add_column(models[m].ratios[e].second, v);
+    }
   }
   return t;
 }

@@ -381,3 +381,45 @@ TEST(DemCli, PointFillReportsTheReposeAngleAndBadInsertionExitsTwo) {
 
 }  // namespace
 }  // namespace silo
+
+namespace silo {
+namespace {
+
+// The stress distribution factor of a rectangular section (issue 17,
+// dem/measure.hpp): present, positive and finite in every band of a settled
+// square bed, the two wall pairs alike within the scatter of a bed six
+// grains wide (a square is symmetric under x <-> y: the means over the bands
+// and the three components of D_wx and D_wy agree to 30 %); absent for a
+// section that is not a rectangle.
+TEST(DemCli, StressDistributionFactorOfARectangle) {
+  const auto out = test::scratch_dir("dem_dw");
+  const auto r = test::run_silo("dem --quiet --config " + tiny_config().string() + " --out " + out.string() +
+                                    " --set silo.side=0.036 --set silo.height=0.08 --set dem.grains=200",
+                                "dem_dw");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto cols = test::csv_columns(test::slurp_file(out / "dem_layers.csv"));
+  double sx = 0.0, sy = 0.0;
+  for (const char* c : {"11", "22", "33"}) {
+    for (const char* w : {"D_wx_", "D_wy_"}) {
+      ASSERT_TRUE(cols.count(std::string(w) + c)) << w << c;
+      for (double v : cols.at(std::string(w) + c)) {
+        EXPECT_TRUE(std::isfinite(v) && v > 0.0) << w << c << " " << v;
+        (w[3] == 'x' ? sx : sy) += v;
+      }
+    }
+  }
+  EXPECT_NEAR(sx / sy, 1.0, 0.3);
+  const auto circle = test::scratch_dir("dem_dw_circle");
+  std::string text = test::slurp_file(tiny_config());
+  const std::string square = "shape = square\nside = 0.024";
+  text.replace(text.find(square), square.size(), "shape = circle\ndiameter = 0.04");
+  const auto cfg = test::write_config("dw_circle.ini", text);
+  const auto c = test::run_silo("dem --quiet --allow-unsettled --config " + cfg.string() + " --out " +
+                                    circle.string() + " --set dem.grains=30",
+                                "dem_dw_circle");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(test::slurp_file(circle / "dem_layers.csv").find("D_wx"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace silo

@@ -20,6 +20,14 @@
 //    rest) -> p_v = sigma_zz, sigma_h = (sigma_xx + sigma_yy)/2, K = sigma_h/sigma_v;
 //  * packing = volume of the grains with centre in the band / (A h_k).
 // Totals: floor load and wall vertical load (N), against the weight.
+// Stress distribution factor (Balevicius et al., the pyramidal container;
+// rectangular sections only): per band and for sigma_11, sigma_22, sigma_33,
+//   D_wx = (mean stress of the grains next to the two walls normal to x) /
+//          (mean stress of all the band's grains),
+// D_wy likewise, the mean stress of a set of grains being
+// sum (s_p + m v v^T) / sum V_p over them (their own volume: the packing
+// cancels in the ratio); "next to" = centre within one grain diameter of
+// the wall.
 //
 // With a hopper (below z = 0) the bands continue down to its floor, each with
 // the volume and wall area of the frustum it cuts; in those bands p_h is the
@@ -27,6 +35,7 @@
 // traction down the slope (p_t), and V_solid / phi_bulk first fills the
 // hopper's volume.
 
+#include <array>
 #include <vector>
 
 #include "silo/common/layer_profile.hpp"
@@ -39,6 +48,10 @@ namespace silo::dem {
 // bottom_scale at z = -hopper_height).
 struct BandGeometry {
   double area_m2 = 0.0, perimeter_m = 0.0;
+  // An axis-aligned rectangular section (four side facets with normals +-x,
+  // +-y): its extent, for the stress distribution factor.
+  bool rectangle = false;
+  Vec2 lo{0, 0}, hi{0, 0};
   double hopper_height_m = 0.0;
   double bottom_scale = 1.0;
   double hopper_slant_perimeter_m = 0.0;  // sum over hopper facets of top length / sin(slope)
@@ -56,17 +69,26 @@ struct BandLayout {
   int bands = 0;
   double packing_bulk = 0.0;                    // phi_bulk of the surface estimate
   std::vector<double> volume_m3, wall_area_m2;  // per band
+  // Rectangular sections: a grain centre with x below zone_lo.x() or above
+  // zone_hi.x() is next to an x-wall (likewise y); wall_zones = false else.
+  bool wall_zones = false;
+  Vec2 zone_lo{0, 0}, zone_hi{0, 0};
 
   double height_of(int k) const;  // h_k, m
   double depth_of(int k) const;   // depth of band k's centre below the surface, m
   int band_of(double z_m) const;  // band of a height (clamped)
 };
 
-// Surface and bands from the current grains (see the header comment).
+// Surface and bands from the current grains (see the header comment); the
+// wall zones one largest grain diameter wide.
 BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m);
 
 struct BandSums {
   std::vector<double> wall_normal_N, wall_vertical_N, solid_m3, s_xx, s_yy, s_zz;
+  // Per band: the moments (xx, yy, zz) and grain volumes of the grains next
+  // to the x-walls and to the y-walls (BandLayout::wall_zones).
+  std::vector<std::array<double, 3>> s_wx, s_wy;
+  std::vector<double> v_wx, v_wy;
   double floor_N = 0.0;  // vertical force on the floor
   double wall_vertical_N_total = 0.0;
   double wall_normal_N_total = 0.0;
@@ -78,7 +100,8 @@ struct BandSums {
 void add_sample(BandSums& sums, const Engine& engine, const BandLayout& layout);
 
 // Averages of the samples as a profile: the standard columns plus
-// sigma_h_Pa, K_stress (sigma_h/sigma_v), K_wall (p_h/p_v), packing, grains.
+// sigma_h_Pa, K_stress (sigma_h/sigma_v), K_wall (p_h/p_v), packing, grains,
+// and for a rectangular section D_wx_11 .. D_wy_33.
 LayerProfile band_profile(const BandSums& sums, const BandLayout& layout);
 
 }  // namespace silo::dem

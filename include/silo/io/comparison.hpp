@@ -25,6 +25,9 @@ struct ModelProfile {
   // Extra columns of `profile` to carry over, each scaled like p_h (e.g. an
   // ensemble's quantiles): {column in profile, stem in the table}.
   std::vector<std::pair<std::string, std::string>> extra;
+  // Dimensionless columns carried as they are (e.g. the DEM's stress
+  // distribution factors D_wx_11 ...): {column in profile, name in the table}.
+  std::vector<std::pair<std::string, std::string>> ratios;
 };
 
 struct ComparisonTable {
