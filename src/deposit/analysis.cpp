@@ -1,6 +1,7 @@
 #include "silo/deposit/analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -84,6 +85,74 @@ BulkStats bulk_stats(const Packing& pk, const ForceResult& f, const geometry::Si
   return b;
 }
 
+namespace {
+
+// An axis-aligned rectangle: four vertices, every edge along x or y.
+bool axis_rectangle(const geometry::SiloSection& s) {
+  if (s.edges().size() != 4) return false;
+  for (const auto& e : s.edges())
+    if (std::abs(e.outward_normal.x()) != 1.0 && std::abs(e.outward_normal.y()) != 1.0) return false;
+  return true;
+}
+
+// The stress distribution factor of a rectangular section (as the DEM's,
+// dem/measure.hpp): D_wx, D_wy of sigma_11, 22, 33 per band. Each grain's
+// Love-Weber moment from its contacts: a support contact of grain i on s
+// with force f (from i on s, along the unit normal n from i to s) adds
+// r_i (f_k n_k) to i and r_s (f_k n_k) to a grain s, compressive positive;
+// a set's mean stress is its moments over its grains' volume.
+template <class BandOf>
+void add_distribution_factors(LayerProfile& prof, const Packing& pk, const ForceResult& f,
+                              const geometry::SiloSection& section, int nb, const BandOf& band_of) {
+  if (!axis_rectangle(section)) return;
+  double d = 0.0;
+  for (std::size_t i = 0; i < pk.size(); ++i)
+    if (pk.is_grain(i)) d = std::max(d, 2.0 * pk.r[i]);
+  const Vec2 lo = section.bbox_min() + Vec2(d, d), hi = section.bbox_max() - Vec2(d, d);
+  const auto n = static_cast<std::size_t>(nb);
+  std::vector<std::array<double, 3>> m(pk.size(), {0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < pk.size(); ++i) {
+    if (!pk.is_grain(i)) continue;
+    for (int j = 0; j < pk.n_support[i]; ++j) {
+      const std::int32_t sup = pk.support[i][static_cast<std::size_t>(j)];
+      const Vec3 nrm = contact_normal(pk, section, i, sup);
+      const Vec3& fc = f.contact[i][static_cast<std::size_t>(j)];
+      const bool grain = sup >= 0 && pk.is_grain(static_cast<std::size_t>(sup));
+      for (int k = 0; k < 3; ++k) {
+        m[i][static_cast<std::size_t>(k)] += pk.r[i] * fc[k] * nrm[k];
+        if (grain)
+          m[static_cast<std::size_t>(sup)][static_cast<std::size_t>(k)] +=
+              pk.r[static_cast<std::size_t>(sup)] * fc[k] * nrm[k];
+      }
+    }
+  }
+  // [band][set][component], set 0 = all, 1 = next to the x-walls, 2 = the y-walls
+  std::vector<std::array<std::array<double, 3>, 3>> sum(n, std::array<std::array<double, 3>, 3>{});
+  std::vector<std::array<double, 3>> vol(n, {0.0, 0.0, 0.0});
+  for (std::size_t i = 0; i < pk.size(); ++i) {
+    if (!pk.is_grain(i)) continue;
+    const auto k = static_cast<std::size_t>(band_of(pk.z[i]));
+    const bool in[3] = {true, pk.x[i] < lo.x() || pk.x[i] > hi.x(), pk.y[i] < lo.y() || pk.y[i] > hi.y()};
+    for (std::size_t set = 0; set < 3; ++set) {
+      if (!in[set]) continue;
+      for (std::size_t c = 0; c < 3; ++c) sum[k][set][c] += m[i][c];
+      vol[k][set] += volume(pk.r[i]);
+    }
+  }
+  const char* comp[3] = {"11", "22", "33"};
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t set = 1; set < 3; ++set) {
+      std::vector<double> col(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double all = vol[k][0] > 0 ? sum[k][0][c] / vol[k][0] : 0.0;
+        col[k] = vol[k][set] > 0 && all != 0.0 ? (sum[k][set][c] / vol[k][set]) / all : std::nan("");
+      }
+      prof.add_column(std::string(set == 1 ? "D_wx_" : "D_wy_") + comp[c], std::move(col));
+    }
+}
+
+}  // namespace
+
 LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometry::SiloSection& section,
                           double band_m, double surface_m, double density_kg_m3, double gravity_m_s2) {
   const int nb = std::max(1, static_cast<int>(std::ceil(surface_m / band_m)));
@@ -141,6 +210,7 @@ LayerProfile band_profile(const Packing& pk, const ForceResult& f, const geometr
   prof.add_column("packing_fraction", std::move(phi));
   prof.add_column("coordination", std::move(cn));
   prof.add_column("infeasible_fraction", std::move(inf));
+  add_distribution_factors(prof, pk, f, section, nb, band_of);
   return prof;
 }
 
