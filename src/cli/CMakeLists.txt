@@ -21,9 +21,11 @@ set_target_properties(silo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 # location, wherever the tree is copied or installed. configure_file copies it
 # again whenever tools/plot_profile.py changes.
 set(SILO_SHARE_DIR share/silo)
-configure_file(${PROJECT_SOURCE_DIR}/tools/plot_profile.py
-  ${PROJECT_BINARY_DIR}/${SILO_SHARE_DIR}/plot_profile.py COPYONLY)
+foreach(script plot_profile.py compare_report.py)
+  configure_file(${PROJECT_SOURCE_DIR}/tools/${script} ${PROJECT_BINARY_DIR}/${SILO_SHARE_DIR}/${script} COPYONLY)
+endforeach()
 target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"
   SILO_SHARE_DIR="${SILO_SHARE_DIR}")
 install(TARGETS silo RUNTIME DESTINATION bin)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_profile.py DESTINATION ${SILO_SHARE_DIR})
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_profile.py ${PROJECT_SOURCE_DIR}/tools/compare_report.py
+  DESTINATION ${SILO_SHARE_DIR})

@@ -62,6 +62,9 @@ void warn(const CommonOptions& opts, const std::string& message);
 // (docs/inputs.md). A missing script or python3 costs the plot only: a
 // warning, not a failure.
 void plot_profile(const io::Config& c, const CommonOptions& opts);
+// compare_report.html from compare's outputs, by tools/compare_report.py
+// installed beside the binary; a warning if it cannot be made.
+void write_compare_report(const CommonOptions& opts);
 
 void print_main_help();
 

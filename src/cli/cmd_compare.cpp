@@ -136,6 +136,13 @@ std::vector<Entry> references(const io::Config& c) {
   return out;
 }
 
+// A rectangular section's stress distribution factors (the DEM's and the
+// deposition's, D_wx_11 ... D_wy_33) into the table as D_w.._<model>.
+void add_distribution_factors(Entry& e) {
+  for (const auto& name : e.model.profile.extra_order)
+    if (name.rfind("D_w", 0) == 0) e.model.ratios.emplace_back(name, name + "_" + e.model.name);
+}
+
 double json_or(const nlohmann::json& j, std::initializer_list<const char*> path, double fallback) {
   const nlohmann::json* p = &j;
   for (const char* k : path) {
@@ -227,8 +234,10 @@ int run_compare(const CommonOptions& opts) {
     const double phi = run.summary["bulk"]["packing_fraction"];
     const double wall = json_or(run.summary, {"totals", "wall_vertical_N"}, 0.0) /
                         json_or(run.summary, {"totals", "weight_N"}, 1.0);
-    models.push_back(entry("deposit", std::move(run), cd, s_dep,
-                           cd.material.density_kg_m3 * gravity_m_s2 * phi, seconds_since(t), phi, wall));
+    Entry e = entry("deposit", std::move(run), cd, s_dep, cd.material.density_kg_m3 * gravity_m_s2 * phi,
+                    seconds_since(t), phi, wall);
+    add_distribution_factors(e);
+    models.push_back(std::move(e));
   }
 
   // The DEM, the reference.
@@ -255,9 +264,7 @@ int run_compare(const CommonOptions& opts) {
     const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
     Entry e = entry("dem", std::move(run), cm, s_dem, cm.material.density_kg_m3 * gravity_m_s2 * phi,
                     seconds_since(t), phi, wall);
-    // A rectangular section's stress distribution factors (dem/measure.hpp).
-    for (const auto& name : e.model.profile.extra_order)
-      if (name.rfind("D_w", 0) == 0) e.model.ratios.emplace_back(name, name + "_dem");
+    add_distribution_factors(e);
     models.push_back(std::move(e));
     reference = models.size() - 1;
   }
@@ -331,6 +338,7 @@ int run_compare(const CommonOptions& opts) {
   io::write_file_atomic(opts.out_dir / "compare_layers.csv",
                         validity.csv_comment() + io::profile_csv(table.table));
   io::write_json_atomic(opts.out_dir / "compare_summary.json", s);
+  write_compare_report(opts);
   if (!opts.quiet) {
     std::printf("compare: %zu models on z/(A/U) = %.3g .. %.3g, against %s, in %.3g s\n", models.size(),
                 table.zeta_from, table.zeta_to, ref_name.c_str(), s["elapsed_s"].get<double>());

@@ -24,11 +24,15 @@ namespace fs = std::filesystem;
 // The build tree (build/<type>/bin/silo beside build/<type>/share/silo) and an
 // install (<prefix>/bin, <prefix>/share/silo) share one layout, which
 // src/cli/CMakeLists.txt states once as SILO_SHARE_DIR.
-fs::path script_path() {
-  if (const char* env = std::getenv("SILO_PLOT_SCRIPT"); env && *env) return env;
+fs::path share_path(const char* name) {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return (exe.parent_path().parent_path() / SILO_SHARE_DIR / "plot_profile.py").lexically_normal();
+  return (exe.parent_path().parent_path() / SILO_SHARE_DIR / name).lexically_normal();
+}
+
+fs::path script_path() {
+  if (const char* env = std::getenv("SILO_PLOT_SCRIPT"); env && *env) return env;
+  return share_path("plot_profile.py");
 }
 
 // Debian's python3 first: tools/deps.sh installs matplotlib for it, while a
@@ -69,6 +73,16 @@ void plot_profile(const io::Config& c, const CommonOptions& opts) {
   if (!failure.empty())
     warn(opts, io::describe(c.raw, "output.plot") + ": no " + png.string() + ": " + failure +
                    "; the other results are written");
+}
+
+void write_compare_report(const CommonOptions& opts) {
+  const fs::path script = share_path("compare_report.py");
+  const fs::path html = opts.out_dir / "compare_report.html";
+  const std::string failure =
+      fs::exists(script) ? run({interpreter(), script.string(), opts.out_dir.string(), html.string()})
+                         : "the report script " + script.string() + " does not exist";
+  if (!failure.empty())
+    warn(opts, "no " + html.string() + ": " + failure + "; the other results are written");
 }
 
 }  // namespace silo::cli

@@ -84,10 +84,16 @@ ComparisonTable compare_profiles(const std::vector<ModelProfile>& models, double
     }
     for (std::size_t e = 0; e < models[m].extra.size(); ++e)
       add(models[m].extra[e].second, dims[m].pi[3 + e]);
+    // A ratio is undefined where a band has no grains by the wall or no
+    // stress (nan in the model's file): interpolated over the defined ones.
     for (std::size_t e = 0; e < models[m].ratios.size(); ++e) {
       const auto& pi = dims[m].pi[3 + models[m].extra.size() + e];
+      std::vector<double> z_ok, v_ok;
+      for (std::size_t k = 0; k < pi.size(); ++k)
+        if (std::isfinite(pi[k])) z_ok.push_back(dims[m].zeta[k]), v_ok.push_back(pi[k]);
+      if (z_ok.size() < 2) continue;
       std::vector<double> v(zeta.size());
-      for (std::size_t k = 0; k < zeta.size(); ++k) v[k] = at(dims[m].zeta, pi, zeta[k]);
+      for (std::size_t k = 0; k < zeta.size(); ++k) v[k] = at(z_ok, v_ok, zeta[k]);
       t.table.add_column(models[m].ratios[e].second, v);
     }
   }

@@ -6,3 +6,8 @@ add_test(NAME CliInstall.InstalledSiloPlots
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_plots.cmake)
 set_tests_properties(CliInstall.InstalledSiloPlots PROPERTIES TIMEOUT 120)
+# tools/compare_report.py on a small compare (tests/tools/test_compare_report.sh).
+add_test(NAME CompareReport.PageOfASmallCompare
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/test_compare_report.sh ${CMAKE_CURRENT_BINARY_DIR}/report_test
+  $<TARGET_FILE:silo>)
+set_tests_properties(CompareReport.PageOfASmallCompare PROPERTIES TIMEOUT 300)

@@ -87,7 +87,7 @@ TEST(DepositCli, RunWritesEveryFileAndSameSeedSameBytes) {
   const std::string layers = slurp_file(a / "deposit_layers.csv");
   EXPECT_EQ(
       layers.rfind(
-          "layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,packing_fraction,coordination,infeasible_fraction,p_v_janssen_Pa",
+          "layer,z_m,p_v_Pa,p_h_Pa,p_w_Pa,packing_fraction,coordination,infeasible_fraction,D_wx_11,D_wy_11,",
           0),
       0u);
   const std::string summary = slurp_file(a / "deposit_summary.json");

@@ -30,6 +30,9 @@ friction_angle = 26.565
 wall_friction_angle = 20
 INI
 "$silo" compare --no-dem --quiet --seed 3 --config "$work/cmp.ini" --out "$work/sample" >/dev/null
+# silo compare writes its own report with this script: a page the tests below must make afresh.
+[ -s "$work/sample/compare_report.html" ] || fail "silo compare wrote no compare_report.html"
+rm "$work/sample/compare_report.html"
 
 # 1. The page itself.
 cp -r "$work/sample" "$work/ok"
