@@ -165,6 +165,8 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
     o.resume = true;
     o.resume_file = resume;
   }
+  if (o.no_dem && std::string(cmd.name) != "compare")
+    throw InputError("--no-dem: only for silo compare (see silo " + std::string(cmd.name) + " --help)");
   if (vm.count("threads")) {
     if (threads < 1 || threads > 1024)
       throw InputError("--threads " + std::to_string(threads) + ": must be in [1, 1024]");
