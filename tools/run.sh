@@ -6,6 +6,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/deps.sh"
 "$root/tools/build.sh" release >/dev/null
-config=${1:-$root/configs/default.ini}
-shift || true
+# Without arguments: --no-dem, seconds (the DEM of a 20,000-grain similar
+# silo takes many minutes on a small machine); with a config, as given.
+if (($# == 0)); then
+  set -- "$root/configs/default.ini" --no-dem
+fi
+config=$1
+shift
 "$root/build/release/bin/silo" compare --config "$config" --out "$root/out" "$@"

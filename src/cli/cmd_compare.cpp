@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <thread>
 
 #include "cli.hpp"
@@ -69,12 +70,14 @@ io::Config scaled(const io::Config& c, double s,
   return io::build_config(raw);
 }
 
+// A model's run inside the comparison: its files in --out/<command>, its
+// stdout table left out; the DEM, which can take minutes, keeps its progress.
 CommonOptions sub(const CommonOptions& opts, const char* command) {
   CommonOptions o = opts;
   o.command = command;
   o.out_dir = opts.out_dir / command;
   o.resume = false;
-  o.quiet = true;
+  o.quiet = opts.quiet || std::string(command) != "dem";
   io::ensure_output_dir(o.out_dir);
   return o;
 }
