@@ -59,6 +59,14 @@ inline std::map<std::string, std::vector<double>> csv_columns(const std::string&
   return io::csv_columns(csv, "test");
 }
 
+// The glass-bead square of the CA, calibration and comparison tests (side
+// 0.1 m, d = 6 mm, rho 1150, phi = atan 0.5, phi_w = 20 deg), `height_m` high.
+inline std::string bead_square(const std::string& height_m) {
+  return "[silo]\nshape = square\nside = 0.1\nheight = " + height_m +
+         "\n[material]\ngrain_diameter = 0.006\ndensity = 1150\nfriction_angle = 26.565\n"
+         "wall_friction_angle = 20\n";
+}
+
 inline std::filesystem::path write_config(const std::string& name, const std::string& text) {
   const auto p = scratch_dir("configs") / name;
   std::ofstream(p) << text;

@@ -21,10 +21,7 @@ using silo::test::write_config;
 
 namespace {
 
-const char* kSquare =
-    "[silo]\nshape = square\nside = 0.1\nheight = 0.2\n"
-    "[material]\ngrain_diameter = 0.006\ndensity = 1150\nfriction_angle = 26.565\n"
-    "wall_friction_angle = 20\n[ca]\nwall = smooth\nrule = friction\n";
+const std::string kSquare = silo::test::bead_square("0.2") + "[ca]\nwall = smooth\nrule = friction\n";
 
 std::filesystem::path run_ca(const std::string& tag, const std::string& sets, int expect = 0) {
   const auto cfg = write_config("ca_keys.ini", kSquare);

@@ -19,10 +19,7 @@ using silo::test::write_config;
 
 namespace {
 
-const char* kSilo =
-    "[silo]\nshape = square\nside = 0.1\nheight = 0.15\n"
-    "[material]\ngrain_diameter = 0.006\ndensity = 1150\nfriction_angle = 26.565\n"
-    "wall_friction_angle = 20\n";
+const std::string kSilo = silo::test::bead_square("0.15");
 
 }  // namespace
 

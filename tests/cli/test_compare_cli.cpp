@@ -22,9 +22,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json json_file(const fs::path& p) { return nlohmann::json::parse(slurp_file(p)); }
 
-const char* kSquare =
-    "[silo]\nshape = square\nside = 0.1\nheight = 0.2\n"
-    "[material]\ngrain_diameter = 0.006\ndensity = 1150\nfriction_angle = 26.565\nwall_friction_angle = 20\n";
+const std::string kSquare = silo::test::bead_square("0.2");
 
 }  // namespace
 
