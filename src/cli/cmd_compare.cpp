@@ -31,7 +31,7 @@ namespace {
 struct Budget {
   std::int64_t dem_grains = 20000;
   std::int64_t deposit_grains = 20000;
-  double ca_seconds = 6.0;
+  double ca_seconds = 4.0;
   int ensemble_runs = 32;
 };
 
@@ -44,7 +44,7 @@ Budget read_budget(const io::Config& c) {
   b.deposit_grains = io::read_int(raw, "compare.deposit_grains", 20000);
   if (b.deposit_grains < 100 || b.deposit_grains > 100000000)
     throw InputError(io::describe(raw, "compare.deposit_grains") + ": must be in [100, 1e8]");
-  b.ca_seconds = io::read_double(raw, "compare.ca_seconds", 6.0);
+  b.ca_seconds = io::read_double(raw, "compare.ca_seconds", 4.0);
   if (!(b.ca_seconds > 0.0 && b.ca_seconds <= 1e5))
     throw InputError(io::describe(raw, "compare.ca_seconds") + ": must be in (0, 1e5] s");
   b.ensemble_runs = io::read_int(raw, "compare.ensemble_runs", 32);
@@ -191,27 +191,31 @@ int run_compare(const CommonOptions& opts) {
   const double d = c.material.grain_diameter_m;
   std::vector<Entry> models = references(c);
 
-  // The CA's budget covers all its runs: one of `normal` (~1e8 site updates
-  // a second) and two ensembles of `random` (~3e7 a second a thread on this
-  // machine, loaded), each run sites x layers updates.
+  // The CA's budget covers its three models, a third each, each run costing
+  // sites x layers updates at the rates of this machine, loaded: `normal`
+  // ~1e8 a second; `random` on the rough wall ~3e7 a thread; the calibrated
+  // CA, `random` on the smooth wall, whose wall sites draw one at a time,
+  // ~3e6 a thread. Each takes the largest similar silo its share allows.
   const double h = d * std::sqrt(2.0 / 3.0);
   const double updates = c.silo.section.area_m2() / (0.866 * d * d) * (c.silo.height_m / h);
-  const int threads =
+  const double threads =
       opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  const double s_per_update = 1.0 / 1e8 + 2.0 * b.ensemble_runs / (3e7 * threads);
-  const double s_ca = scale_for(updates * s_per_update, b.ca_seconds);
-  auto run_ca_model = [&](const char* name, const char* command, const io::Config& cc, bool ensemble) {
+  const double share = b.ca_seconds / 3.0, runs_n = b.ensemble_runs;
+  const double s_ca = scale_for(updates / 1e8, share);
+  const double s_ens = scale_for(updates * runs_n / (3e7 * threads), share);
+  const double s_cal = scale_for(updates * runs_n / (3e6 * threads), share);
+  auto run_ca_model = [&](const char* name, const io::Config& cc, double s, bool ensemble) {
     const auto t = Clock::now();
-    const CommonOptions o = sub(opts, command);
+    const CommonOptions o = sub(opts, name);
     ModelRun run = ensemble ? run_ensemble_files(o, cc) : run_ca_files(o, cc);
     const double phi = run.summary["references"]["packing_fraction"];
     const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
-    return entry(name, std::move(run), cc, s_ca, cc.material.density_kg_m3 * gravity_m_s2 * phi,
+    return entry(name, std::move(run), cc, s, cc.material.density_kg_m3 * gravity_m_s2 * phi,
                  seconds_since(t), phi, wall);
   };
-  models.push_back(run_ca_model("ca", "ca", scaled(c, s_ca, {}), false));
+  models.push_back(run_ca_model("ca", scaled(c, s_ca, {}), s_ca, false));
   const std::string runs = std::to_string(b.ensemble_runs);
-  Entry ens = run_ca_model("ensemble", "ensemble", scaled(c, s_ca, {{"ensemble.runs", runs}}), true);
+  Entry ens = run_ca_model("ensemble", scaled(c, s_ens, {{"ensemble.runs", runs}}), s_ens, true);
   {
     const auto& cols = ens.model.profile.extra_order;
     std::vector<std::string> q;
@@ -292,8 +296,8 @@ int run_compare(const CommonOptions& opts) {
   if (!fragment.empty()) {
     io::RawConfig raw = c.raw;
     merge_config_file(raw, fragment);
-    models.push_back(run_ca_model("ca_calibrated", "ca_calibrated",
-                                  scaled(io::build_config(raw), s_ca, {{"ensemble.runs", runs}}), true));
+    models.push_back(run_ca_model(
+        "ca_calibrated", scaled(io::build_config(raw), s_cal, {{"ensemble.runs", runs}}), s_cal, true));
   }
 
   // A model with fewer than two depths below its surface has no profile to
