@@ -186,6 +186,16 @@ int run_compare(const CommonOptions& opts) {
   const io::Config c = load_config(opts);
   io::require_flat_floor(c, "silo compare (its CA and deposition model)");
   const Budget b = read_budget(c);
+  // Bad input fails before any model runs.
+  if (io::has_key(c.raw, "compare.calibration")) {
+    io::RawConfig probe = c.raw;
+    const std::filesystem::path file = io::read_word(c.raw, "compare.calibration", "");
+    if (!std::filesystem::is_regular_file(file))
+      throw InputError(io::describe(c.raw, "compare.calibration") +
+                       ": no such file (a calibration.ini of silo calibrate)");
+    merge_config_file(probe, file);
+    io::read_ca_setup(io::build_config(probe), ca::Rule::random);
+  }
   io::ensure_output_dir(opts.out_dir);
   const double R = c.silo.section.hydraulic_radius_m();
   const double d = c.material.grain_diameter_m;

@@ -139,3 +139,24 @@ TEST(CompareCli, TheDemIsTheReference) {
   EXPECT_TRUE(s["models"]["ca"]["against_dem"]["p_h"]["rms_relative_to_max"].is_number());
   EXPECT_TRUE(fs::exists(out / "calibrate/calibration.json"));
 }
+
+// A bad calibration fragment is refused before any model runs, naming the
+// key or the fragment's own file:line.
+TEST(CompareCli, ABadCalibrationIsRefusedFirst) {
+  const auto cfg = write_config("cmp_badcal.ini", kSquare);
+  const auto out = scratch_dir("cmp_badcal");
+  auto r = run_silo("compare --no-dem --config " + cfg.string() + " --out " + out.string() +
+                        " --set compare.calibration=/no/such/calibration.ini",
+                    "cmp_badcal");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("compare.calibration = /no/such/calibration.ini (--set): no such file"),
+            std::string::npos)
+      << r.err;
+  const auto bad = write_config("badcal.ini", "[ca]\nfriction_angle = 200\n");
+  r = run_silo("compare --no-dem --config " + cfg.string() + " --out " + out.string() +
+                   " --set compare.calibration=" + bad.string(),
+               "cmp_badcal2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ca.friction_angle = 200 (" + bad.string() + ":2)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "ca"));  // nothing ran
+}
