@@ -21,9 +21,13 @@
 #        SEEDS="1 2"               silo --seed of each realisation
 #        LSEEDS="15485863 49979687" LIGGGHTS insertion seeds (primes > 10000)
 #        NP="1 2"                  LIGGGHTS MPI ranks of each realisation
+#        FIRST=1                   number of the first realisation (runs go to
+#                                  OUT/silo_<n>, OUT/liggghts_<n>; the report takes every
+#                                  realisation in OUT, so FIRST=3 SEEDS="3 4" adds two)
 #        THREADS=2                 silo threads
 #        ONLY=silo|liggghts        run one code only
 #        REPORT_ONLY=1             no runs, only the report from what OUT holds
+#        RUNS="1 2"                report only these realisations (default: all in OUT)
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -36,6 +40,7 @@ REPORT=$ROOT/tools/liggghts/rain_report.py
 read -r -a SEEDS <<< "${SEEDS:-1 2}"
 read -r -a LSEEDS <<< "${LSEEDS:-15485863 49979687}"
 read -r -a NP <<< "${NP:-1 2}"
+FIRST=${FIRST:-1}
 THREADS=${THREADS:-2}
 ONLY=${ONLY:-}
 
@@ -70,9 +75,10 @@ run_liggghts() {  # realisation index, seed, ranks
 if [ -z "${REPORT_ONLY:-}" ]; then
   python3 "$REPORT" scenario "$CONFIG" $GRAINS > "$OUT/scenario.json"
   for i in "${!SEEDS[@]}"; do
-    n=$((i + 1))
+    n=$((FIRST + i))
     if [ "$ONLY" != liggghts ]; then run_silo "$n" "${SEEDS[$i]}"; fi
     if [ "$ONLY" != silo ]; then run_liggghts "$n" "${LSEEDS[$i]}" "${NP[$i]:-1}"; fi
   done
 fi
-python3 "$REPORT" report "$OUT"
+# shellcheck disable=SC2086  # RUNS is a list
+python3 "$REPORT" report "$OUT" ${RUNS:-}

@@ -8,11 +8,12 @@
       chooses them (src/dem/insertion.cpp), so both codes rain alike.
   rain_report.py scenario CONFIG [GRAINS]
       the same values as JSON (the script keeps them in OUT/scenario.json).
-  rain_report.py report OUT
+  rain_report.py report OUT [N ...]
       reads only what the runs wrote: OUT/silo_<i>/dem_layers.csv and
       dem_summary.json, OUT/liggghts_<i>/dump.rain_<i>.<step> and log.rain;
       prints p_h and p_w per band for both codes (mean and half-range of the
-      realisations), the wall share of the weight and the bulk packing.
+      realisations), the wall share of the weight and the bulk packing; with
+      N ... only those realisations.
 
 LIGGGHTS' dumps get silo's own measurement rule (src/dem/measure.cpp): top =
 highest grain top, bulk packing over 0.2..0.8 of it, surface H_fill = V_solid /
@@ -151,13 +152,14 @@ def liggghts_run(folder, tag, L, d):
             "wall_fraction": tot["wall_vertical"] / tot["weight"],
             "floor_fraction": tot["floor"] / tot["weight"],
             "mobilised": tot["wall_vertical"] / tot["wall_normal"] if tot["wall_normal"] else float("nan"),
-            "packing": layout["phi"], "surface": layout["surface"],
-            "stop": (m.group(1), float(m.group(2))) if m else ("?", float("nan")), "ranks": ranks(text)}
+            "wall_normal_N": tot["wall_normal"] / n, "packing": layout["phi"], "surface": layout["surface"],
+            "stop": (m.group(1), float(m.group(2))) if m else ("?", float("nan")), **loops(text)}
 
 
-def ranks(log_text):
-    m = re.search(r"Loop time of [0-9.eE+-]+ on (\d+) procs", log_text)
-    return int(m.group(1)) if m else 0
+def loops(log_text):
+    """MPI ranks and the summed loop time of the log's runs."""
+    found = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs", log_text)
+    return {"ranks": int(found[0][1]) if found else 0, "seconds": sum(float(t) for t, _ in found)}
 
 
 # ---- silo ------------------------------------------------------------------
@@ -173,9 +175,11 @@ def silo_run(folder):
     t = s["totals"]
     return {"rows": rows, "samples": s["counts"]["samples"], "grains": s["counts"]["grains"],
             "wall_fraction": t["wall_fraction"], "floor_fraction": t["floor_fraction"],
-            "mobilised": t["mobilised_wall_friction"], "packing": s["packing"]["bulk"], "surface": surface,
+            "mobilised": t["mobilised_wall_friction"], "wall_normal_N": t["wall_normal_N"],
+            "packing": s["packing"]["bulk"], "surface": surface,
             "stop": (s["stop"]["reason"], s["stop"]["time_s"]), "valid": s.get("valid"),
-            "insertion": (s["insertion"]["batch_steps"], s["insertion"]["slab_m"]), "threads": s.get("threads")}
+            "insertion": (s["insertion"]["batch_steps"], s["insertion"]["slab_m"]), "threads": s.get("threads"),
+            "seconds": s["elapsed_s"]}
 
 
 # ---- report ----------------------------------------------------------------
@@ -193,11 +197,14 @@ def fmt(values, digits=0):
     return f"{m:.{digits}f} ± {h:.{digits}f}" if len([x for x in values if x is not None]) > 1 else f"{m:.{digits}f}"
 
 
-def report(out):
+def report(out, only=()):
     cfg = json.load(open(os.path.join(out, "scenario.json")))
     d, L = float(cfg["D"]), float(cfg["L"])
     runs = sorted({re.sub(r"^(silo|liggghts)_", "", os.path.basename(p))
-                   for p in glob.glob(os.path.join(out, "silo_*")) + glob.glob(os.path.join(out, "liggghts_*"))})
+                   for p in glob.glob(os.path.join(out, "silo_*")) + glob.glob(os.path.join(out, "liggghts_*"))},
+                  key=int)
+    if only:
+        runs = [r for r in runs if r in only]
     silo = [r for r in (silo_run(os.path.join(out, f"silo_{i}")) for i in runs) if r]
     lig = [r for r in (liggghts_run(os.path.join(out, f"liggghts_{i}"), i, L, d) for i in runs) if r]
     if not silo and not lig:
@@ -206,7 +213,8 @@ def report(out):
     for name, rs in (("silo", silo), ("LIGGGHTS", lig)):
         for i, r in enumerate(rs):
             extra = (f", valid {r['valid']}, {r['threads']} thread(s), inserter {r['insertion'][0]} steps / "
-                     f"slab {r['insertion'][1] * 1e3:.3f} mm" if name == "silo" else f", {r['ranks']} MPI rank(s)")
+                     f"slab {r['insertion'][1] * 1e3:.3f} mm" if name == "silo" else f", {r['ranks']} MPI rank(s)") + \
+                f", {r['seconds']:.0f} s wall"
             print(f"  {name} {i + 1}: {r['grains']} grains, {r['stop'][0]} at t = {r['stop'][1]:.3f} s, "
                   f"{r['samples']} samples, surface {r['surface'] / d:.2f} d{extra}")
     nb = max(len(r["rows"]) for r in silo + lig)
@@ -222,11 +230,27 @@ def report(out):
         print(f"| {j + 1} | {fmt([z / d if z is not None else None for z in zs], 1)} | "
               f"{fmt([z / d if z is not None else None for z in zl], 1)} | {fmt(hs)} | {fmt(hl)} | {fmt(ws, 1)} | "
               f"{fmt(wl, 1)} | {ratio(hs, hl)} | {ratio(ws, wl)} |")
+    print()
+    for key in ("p_h", "p_w"):
+        diff, within = [], {"silo": [], "LIGGGHTS": []}
+        for j in range(nb):
+            a, b = col(silo, j, key), col(lig, j, key)
+            if None in a + b:
+                continue
+            diff.append(spread(a)[0] - spread(b)[0])
+            within["silo"].append(spread(a)[1])
+            within["LIGGGHTS"].append(spread(b)[1])
+        rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else float("nan")
+        print(f"{key} over the {len(diff)} bands both codes have in every realisation: rms(silo - LIGGGHTS) "
+              f"{rms(diff):.1f} Pa, mean {sum(diff) / max(1, len(diff)):+.1f} Pa; rms half-range silo "
+              f"{rms(within['silo']):.1f}, LIGGGHTS {rms(within['LIGGGHTS']):.1f} Pa (two realisations and noise "
+              f"alone: rms difference about sqrt(2) x rms half-range)")
     print("\n| | silo | LIGGGHTS |")
     print("|---|---|---|")
     for key, label, digits in (("wall_fraction", "wall share of the weight", 3),
                                ("floor_fraction", "floor share of the weight", 3),
                                ("mobilised", "mobilised wall friction ΣF_t,z/ΣF_n", 3),
+                               ("wall_normal_N", "side-wall normal force ΣF_n, N", 2),
                                ("packing", "bulk packing (0.2-0.8 of the top)", 4)):
         print(f"| {label} | {fmt([r[key] for r in silo], digits)} ({', '.join(f'{r[key]:.{digits}f}' for r in silo)}) | "
               f"{fmt([r[key] for r in lig], digits)} ({', '.join(f'{r[key]:.{digits}f}' for r in lig)}) |")
@@ -237,7 +261,7 @@ if __name__ == "__main__":
     if len(sys.argv) >= 3 and sys.argv[1] in ("params", "scenario"):
         v = params(sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
         print(" ".join(f"-var {k} {val}" for k, val in v.items()) if sys.argv[1] == "params" else json.dumps(v))
-    elif len(sys.argv) == 3 and sys.argv[1] == "report":
-        report(sys.argv[2])
+    elif len(sys.argv) >= 3 and sys.argv[1] == "report":
+        report(sys.argv[2], sys.argv[3:])
     else:
         sys.exit(__doc__)
