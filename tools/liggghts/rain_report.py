@@ -190,6 +190,17 @@ def spread(values):
     return sum(v) / len(v), (max(v) - min(v)) / 2
 
 
+def std_error(a, b):
+    """Standard error of mean(a) - mean(b) from the sample variances."""
+    var = lambda v: sum((x - sum(v) / len(v)) ** 2 for x in v) / (len(v) - 1) if len(v) > 1 else float("nan")
+    return math.sqrt(var(a) / len(a) + var(b) / len(b))
+
+
+def z_score(a, b):
+    e = std_error(a, b)
+    return f"{(spread(a)[0] - spread(b)[0]) / e:+.1f}" if e > 0 else "-"
+
+
 def fmt(values, digits=0):
     m, h = spread(values)
     if math.isnan(m):
@@ -231,30 +242,30 @@ def report(out, only=()):
               f"{fmt([z / d if z is not None else None for z in zl], 1)} | {fmt(hs)} | {fmt(hl)} | {fmt(ws, 1)} | "
               f"{fmt(wl, 1)} | {ratio(hs, hl)} | {ratio(ws, wl)} |")
     print()
+    rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else float("nan")
     for key in ("p_h", "p_w"):
-        diff, within = [], {"silo": [], "LIGGGHTS": []}
+        diff, err = [], []
         for j in range(nb):
             a, b = col(silo, j, key), col(lig, j, key)
             if None in a + b:
                 continue
             diff.append(spread(a)[0] - spread(b)[0])
-            within["silo"].append(spread(a)[1])
-            within["LIGGGHTS"].append(spread(b)[1])
-        rms = lambda v: math.sqrt(sum(x * x for x in v) / len(v)) if v else float("nan")
+            err.append(std_error(a, b))
         print(f"{key} over the {len(diff)} bands both codes have in every realisation: rms(silo - LIGGGHTS) "
-              f"{rms(diff):.1f} Pa, mean {sum(diff) / max(1, len(diff)):+.1f} Pa; rms half-range silo "
-              f"{rms(within['silo']):.1f}, LIGGGHTS {rms(within['LIGGGHTS']):.1f} Pa (two realisations and noise "
-              f"alone: rms difference about sqrt(2) x rms half-range)")
-    print("\n| | silo | LIGGGHTS |")
-    print("|---|---|---|")
+              f"{rms(diff):.1f} Pa, mean {sum(diff) / max(1, len(diff)):+.1f} Pa; rms standard error of that "
+              f"difference from the realisations' scatter {rms(err):.1f} Pa (noise alone: about equal)")
+    print("\n| | silo | LIGGGHTS | (silo - LIGGGHTS) / its standard error |")
+    print("|---|---|---|---|")
     for key, label, digits in (("wall_fraction", "wall share of the weight", 3),
                                ("floor_fraction", "floor share of the weight", 3),
                                ("mobilised", "mobilised wall friction ΣF_t,z/ΣF_n", 3),
                                ("wall_normal_N", "side-wall normal force ΣF_n, N", 2),
                                ("packing", "bulk packing (0.2-0.8 of the top)", 4)):
         print(f"| {label} | {fmt([r[key] for r in silo], digits)} ({', '.join(f'{r[key]:.{digits}f}' for r in silo)}) | "
-              f"{fmt([r[key] for r in lig], digits)} ({', '.join(f'{r[key]:.{digits}f}' for r in lig)}) |")
-    print(f"| surface H_fill / d | {fmt([r['surface'] / d for r in silo], 2)} | {fmt([r['surface'] / d for r in lig], 2)} |")
+              f"{fmt([r[key] for r in lig], digits)} ({', '.join(f'{r[key]:.{digits}f}' for r in lig)}) | "
+              f"{z_score([r[key] for r in silo], [r[key] for r in lig])} |")
+    hs, hl = [r["surface"] / d for r in silo], [r["surface"] / d for r in lig]
+    print(f"| surface H_fill / d | {fmt(hs, 2)} | {fmt(hl, 2)} | {z_score(hs, hl)} |")
 
 
 if __name__ == "__main__":
