@@ -264,15 +264,17 @@ int run_compare(const CommonOptions& opts) {
     // Rain-filled by default (configs/compare_square.ini, cross-checked
     // against LIGGGHTS: docs/validation.md): all grains in over 1 s at
     // 2 m/s from under the rim, then settled; the config's [dem] keys win.
+    // A config that chooses its own insertion keeps all its [dem] keys.
     const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
+    std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)}};
+    if (!io::has_key(c.raw, "dem.insert"))
+      defaults.insert(defaults.end(), {{"dem.insert", "rain"},
+                                       {"dem.rate", std::to_string(grains)},
+                                       {"dem.insert_speed", "2"},
+                                       {"dem.settle_time", "1.2"},
+                                       {"dem.max_time", "3"}});
     std::vector<std::pair<std::string, std::string>> sets;
-    for (const auto& [key, value] :
-         std::vector<std::pair<std::string, std::string>>{{"dem.grains", std::to_string(grains)},
-                                                          {"dem.insert", "rain"},
-                                                          {"dem.rate", std::to_string(grains)},
-                                                          {"dem.insert_speed", "2"},
-                                                          {"dem.settle_time", "1.2"},
-                                                          {"dem.max_time", "3"}})
+    for (const auto& [key, value] : defaults)
       if (!io::has_key(c.raw, key)) sets.emplace_back(key, value);
     const io::Config cm = scaled(c, s_dem, sets);
     const auto t = Clock::now();
