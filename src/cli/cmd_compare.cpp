@@ -131,7 +131,7 @@ std::vector<Entry> references(const io::Config& c) {
   std::vector<Entry> out;
   for (auto [name, prof] : {std::pair{"janssen", p}, std::pair{"en1991", en}}) {
     Entry e;
-    e.model = {name, prof, 1.0, R, gamma, {}};
+    e.model = {name, prof, 1.0, R, gamma, {}, {}};
     e.packing = c.reference.packing_fraction;
     e.d_m = c.material.grain_diameter_m;
     out.push_back(std::move(e));

@@ -42,12 +42,12 @@ BandGeometry band_geometry(double area_m2, const Walls& walls) {
   g.area_m2 = area_m2;
   for (const SideFacet& f : walls.sides) g.perimeter_m += f.length_m;
   g.rectangle = walls.sides.size() == 4;
-  if (!walls.sides.empty()) g.lo = g.hi = walls.sides.front().a;
+  if (!walls.sides.empty()) g.rect_lo = g.rect_hi = walls.sides.front().a;
   for (const SideFacet& f : walls.sides) {
     const Vec2 n = f.outward_normal;
     g.rectangle = g.rectangle && (std::abs(n.x()) == 1.0 || std::abs(n.y()) == 1.0);
-    g.lo = g.lo.cwiseMin(f.a);
-    g.hi = g.hi.cwiseMax(f.a);
+    g.rect_lo = g.rect_lo.cwiseMin(f.a);
+    g.rect_hi = g.rect_hi.cwiseMax(f.a);
   }
   if (walls.hopper.empty()) return g;
   g.hopper_height_m = -walls.floor_z_m;
@@ -108,8 +108,8 @@ BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m) 
     double d = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) d = std::max(d, 2.0 * p.radius[i]);
     b.wall_zones = true;
-    b.zone_lo = g.lo + Vec2(d, d);
-    b.zone_hi = g.hi - Vec2(d, d);
+    b.zone_lo = g.rect_lo + Vec2(d, d);
+    b.zone_hi = g.rect_hi - Vec2(d, d);
   }
   b.bands = std::max(1, static_cast<int>(std::floor((b.surface_z_m - b.floor_z_m) / band_m + 1e-9)));
   for (int k = 0; k < b.bands; ++k) {

@@ -51,7 +51,7 @@ struct BandGeometry {
   // An axis-aligned rectangular section (four side facets with normals +-x,
   // +-y): its extent, for the stress distribution factor.
   bool rectangle = false;
-  Vec2 lo{0, 0}, hi{0, 0};
+  Vec2 rect_lo{0, 0}, rect_hi{0, 0};
   double hopper_height_m = 0.0;
   double bottom_scale = 1.0;
   double hopper_slant_perimeter_m = 0.0;  // sum over hopper facets of top length / sin(slope)
