@@ -237,7 +237,8 @@ def report(out, only=()):
     for j in range(nb):
         zs, zl = col(silo, j, "z"), col(lig, j, "z")
         hs, hl, ws, wl = col(silo, j, "p_h"), col(lig, j, "p_h"), col(silo, j, "p_w"), col(lig, j, "p_w")
-        ratio = lambda a, b: f"{spread(a)[0] / spread(b)[0]:.2f}" if spread(b)[0] else "-"
+        # no ratio where LIGGGHTS' value is near zero (p_w changes sign up the wall)
+        ratio = lambda a, b: f"{spread(a)[0] / spread(b)[0]:.2f}" if abs(spread(b)[0]) >= 20 else "-"
         print(f"| {j + 1} | {fmt([z / d if z is not None else None for z in zs], 1)} | "
               f"{fmt([z / d if z is not None else None for z in zl], 1)} | {fmt(hs)} | {fmt(hl)} | {fmt(ws, 1)} | "
               f"{fmt(wl, 1)} | {ratio(hs, hl)} | {ratio(ws, wl)} |")
