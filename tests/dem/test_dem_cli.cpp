@@ -108,7 +108,8 @@ TEST(DemCli, ASettledBedIsValid) {
   const std::string csv = slurp_file(out / "dem_layers.csv");
   EXPECT_EQ(csv.rfind("layer,", 0), 0u);
   // Equal spheres pack at most at 0.7405 (0.75: a band's ordering at the floor).
-  for (double phi : test::csv_columns(csv).at("packing")) EXPECT_LE(phi, 0.75);
+  const auto cols = test::csv_columns(csv);  // kept: a range-for over a temporary's member dangles
+  for (double phi : cols.at("packing")) EXPECT_LE(phi, 0.75);
 }
 
 TEST(DemCli, AFillThatStaysInTheHopperHasTheHoppersReferences) {
