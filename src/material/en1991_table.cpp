@@ -6,7 +6,8 @@ namespace silo::material {
 namespace {
 
 // EN 1991-4:2006, Annex E, Table E.1 "Particulate solids properties" (mean
-// values and conversion factors), as transcribed in ../shared/data/.
+// values and conversion factors), as transcribed in
+// tests/data/en1991-4_table_e1.csv.
 // Columns: gamma_l, gamma_u (kN/m^3), phi_r, phi_im (deg), a_phi, K_m, a_K,
 // mu_m for wall classes D1, D2, D3, a_mu, C_op.
 constexpr std::array<En1991Row, 9> rows{{

@@ -11,11 +11,13 @@
 using namespace silo;
 using namespace silo::material;
 
-// The compiled-in table must be the one in ../shared/data (the transcription
-// the project was given); exact equality, since both are the same decimals.
-TEST(En1991Table, MatchesSharedCsv) {
-  std::ifstream in(std::string(SILO_SOURCE_DIR) + "/../shared/data/en1991-4_table_e1.csv");
-  if (!in) GTEST_SKIP() << "../shared/data/en1991-4_table_e1.csv not found beside the checkout";
+// The compiled-in table must be the transcription kept in tests/data (the
+// table as the project was given it); exact equality, since both are the
+// same decimals.
+TEST(En1991Table, MatchesTheTranscribedCsv) {
+  const std::string path = std::string(SILO_SOURCE_DIR) + "/tests/data/en1991-4_table_e1.csv";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
   std::string line;
   int rows = 0;
   bool header = true;

@@ -134,9 +134,9 @@ TEST(KRule, ParseRoundTripsAndListsTheWords) {
 // tolerance is the table's scatter about the formula (the tabulated K_m are
 // rounded to 0.01 and are not computed from eq. 4.7), as stated in the CSV.
 TEST(KRule, En1991RuleMatchesTableE1) {
-  const std::string path = std::string(SILO_SOURCE_DIR) + "/../shared/data/en1991-4_table_e1.csv";
+  const std::string path = std::string(SILO_SOURCE_DIR) + "/tests/data/en1991-4_table_e1.csv";
   std::ifstream in(path);
-  if (!in) GTEST_SKIP() << "Table E.1 CSV not found at " << path;
+  ASSERT_TRUE(in) << path;
   std::string line;
   std::vector<std::string> header;
   int rows = 0;

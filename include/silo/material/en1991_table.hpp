@@ -2,7 +2,7 @@
 // EN 1991-4:2006 Annex E, Table E.1: mean properties and conversion factors
 // of particulate solids. The rows are compiled into the program (a user's
 // `material.name = wheat` must not depend on a data file being found at run
-// time); tests/material checks them against ../shared/data/en1991-4_table_e1.csv.
+// time); tests/material checks them against tests/data/en1991-4_table_e1.csv.
 
 #include <span>
 #include <string_view>
