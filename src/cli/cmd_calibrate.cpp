@@ -37,21 +37,20 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// dem_layers.csv's columns, all that the calibration reads.
-std::map<std::string, std::vector<double>> dem_columns(const std::string& text, const std::string& origin) {
-  auto cols = io::csv_columns(text, origin);
+// The DEM profile's columns (dem_layers.csv's), all that the calibration reads.
+using Columns = std::map<std::string, std::vector<double>>;
+const Columns& require_dem_columns(const Columns& cols, const std::string& origin) {
   for (const char* need : {"z_m", "p_h_Pa", "p_w_Pa", "p_h_janssen_model_gamma_Pa",
                            "p_w_janssen_model_gamma_Pa", "p_hf_en1991_Pa", "p_wf_en1991_Pa"})
-    if (!cols.count(need) || cols[need].size() != cols["z_m"].size())
+    if (!cols.count(need) || cols.at(need).size() != cols.at("z_m").size())
       throw InputError(origin + ": no complete column " + need + " (a dem_layers.csv of silo dem?)");
   return cols;
 }
 
-Reference reference_from(const LayerProfile& /*unused*/, const std::string& csv, const nlohmann::json& s,
-                         const std::string& origin) {
+Reference reference_from(const Columns& columns, const nlohmann::json& s, const std::string& origin) {
   Reference r;
   r.source = origin;
-  const auto cols = dem_columns(csv, origin);
+  const Columns& cols = require_dem_columns(columns, origin);
   try {
     r.packing = s.at("packing").at("bulk").get<double>();
     r.surface_m = s.at("packing").at("surface_height_m").get<double>();
@@ -95,14 +94,15 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
     } catch (const nlohmann::json::exception& e) {
       throw InputError(origin + ": dem_summary.json: " + e.what());
     }
-    return reference_from({}, slurp(dir / "dem_layers.csv"), s, origin + " " + dir.string());
+    const std::string where = origin + " " + dir.string();
+    return reference_from(io::csv_columns(slurp(dir / "dem_layers.csv"), where), s, where);
   }
   CommonOptions dem_opts = opts;
   dem_opts.command = "dem";
   dem_opts.out_dir = opts.out_dir / "dem";
   dem_opts.resume = false;
   const ModelRun run = run_dem_files(dem_opts, c);
-  return reference_from(run.profile, slurp(dem_opts.out_dir / "dem_layers.csv"), run.summary,
+  return reference_from(io::profile_columns(run.profile), run.summary,
                         "the DEM run in " + dem_opts.out_dir.string());
 }
 

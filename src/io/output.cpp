@@ -115,6 +115,18 @@ std::map<std::string, std::vector<double>> csv_columns(const std::string& text, 
   return cols;
 }
 
+std::map<std::string, std::vector<double>> profile_columns(const LayerProfile& profile) {
+  std::map<std::string, std::vector<double>> cols = profile.extra_columns;
+  for (const LayerRow& r : profile.rows) {
+    cols["layer"].push_back(r.layer);
+    cols["z_m"].push_back(r.z_m);
+    cols["p_v_Pa"].push_back(r.p_v_Pa);
+    cols["p_h_Pa"].push_back(r.p_h_Pa);
+    cols["p_w_Pa"].push_back(r.p_w_Pa);
+  }
+  return cols;
+}
+
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j) {
   write_file_atomic(path, j.dump(2) + "\n");
 }

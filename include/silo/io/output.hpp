@@ -37,6 +37,8 @@ void write_profile_csv(std::ostream& out, const LayerProfile& profile);
 // lines (an invalid run's mark, io/validity.hpp) are skipped. Throws
 // InputError naming `origin` for a cell that is not a number.
 std::map<std::string, std::vector<double>> csv_columns(const std::string& text, const std::string& origin);
+// The same columns from the profile itself (what profile_csv would write).
+std::map<std::string, std::vector<double>> profile_columns(const LayerProfile& profile);
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j);
 
