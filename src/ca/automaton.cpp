@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sweep.hpp"
 
@@ -11,6 +12,7 @@ namespace detail {
 CaLayerResult Sweep::layer(int k) {
   const Phase& ph = lat_.phase(k % 3);
   if (opt_.observer) opt_.observer(k, ph, LayerLoads{cur_.data(), stride_});
+  if (par_.lateral_ratio > 0.0) lateral(k, ph);
   LayerSums sums;
   next_cells_ = lat_.phase((k + 1) % 3).cells;
   next_zeroed_ = 0;
@@ -39,6 +41,38 @@ CaLayerResult Sweep::layer(int k) {
   out.weight_N = sums.weight;
   out.sites = sums.sites;
   return out;
+}
+
+// The in-layer contacts of the FCC layer (six per grain), which the
+// tripod splits leave out, carry the bed's lateral stress sigma_h = lambda
+// p_v, p_v the layer's mean vertical load (its weight included): each
+// contact pushes its two grains apart with c = lambda V h / (1.5 d), V the
+// mean vertical load of a grain (Love-Weber over a cell: sigma_h = 1.5 c d /
+// (A_cell h)). Inside, a grain pushed evenly from all six sides keeps its
+// load; a grain that misses neighbours (beside the wall) is pushed from the
+// inside only and leans its load toward the wall, and its split hands that
+// to the wall with the friction it can carry. The pushes cancel in the
+// layer's sum (equilibrium exact), none pulls (c >= 0). The layer's mean,
+// not each grain's own load, sets c: a load the split amplified locally
+// does not push harder and feed itself.
+void Sweep::lateral(int k, const Phase& ph) {
+  const int p = k % 3;
+  double* x = cur_.data();
+  double* y = x + stride_;
+  const double* z = x + 2 * stride_;
+  double vertical = 0.0;
+  std::int64_t present = 0;
+  for (std::int32_t i = 0; i < ph.cells; ++i)
+    if (ph.material[i]) {
+      vertical += weight_of(k, p, i) - z[i];
+      ++present;
+    }
+  if (present == 0 || !(vertical > 0.0)) return;
+  const double c = par_.lateral_ratio * (vertical / double(present)) * lat_.h() / (1.5 * lat_.d());
+  for (const OpenSide& o : ph.open_sides) {
+    x[o.cell] += c * o.toward_missing.x();
+    y[o.cell] += c * o.toward_missing.y();
+  }
 }
 
 void Sweep::sweep_runs(int k, const Phase& ph, LayerSums& sums) {
@@ -248,6 +282,8 @@ double CaResult::balance_residual() const {
 }
 
 CaResult run_ca(const Lattice& lattice, const CaParams& params, const CaRunOptions& options) {
+  if (params.lateral_ratio > 0.0 && !lattice.phase(0).has_in_layer)
+    throw std::invalid_argument("ca.lateral_ratio > 0 needs a lattice built with in_layer_contacts");
   return detail::Sweep(lattice, params, options).run();
 }
 

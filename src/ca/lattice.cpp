@@ -189,9 +189,32 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
       flush();
     }
   }
+  if (opt.in_layer_contacts)
+    for (int p = 0; p < 3; ++p) build_in_layer(p);
   if (material_sites(0) == 0)
     throw InputError("material.grain_diameter = " + std::to_string(d_) +
                      " m: no lattice site fits wholly inside the section");
+}
+
+void Lattice::build_in_layer(int p) {
+  // The six in-layer neighbours: +-a1, +-a2, +-(a2 - a1).
+  constexpr std::int32_t ni[6] = {1, -1, 0, 0, -1, 1}, nj[6] = {0, 0, 1, -1, 1, -1};
+  Phase& ph = phase_[p];
+  const Rows& rw = rows_[p];
+  ph.has_in_layer = true;
+  for (std::size_t row = 0; row < rw.lo.size(); ++row) {
+    const std::int32_t j = rw.j_min + static_cast<std::int32_t>(row);
+    for (std::int32_t k = 0; k < rw.len[row]; ++k) {
+      const std::int32_t cell = rw.offset[row] + k;
+      if (!ph.material[cell]) continue;
+      const std::int32_t i = rw.lo[row] + k;
+      Vec2 sum(0, 0);
+      for (int m = 0; m < 6; ++m)
+        if (cell_of(p, i + ni[m], j + nj[m]) < 0)
+          sum += Vec2(ni[m] + 0.5 * nj[m], 0.5 * sqrt3 * nj[m]);  // unit: i a1 + j a2 over d
+      if (sum.squaredNorm() > 1e-20) ph.open_sides.push_back({cell, sum});
+    }
+  }
 }
 
 Vec2 Lattice::site_position(int p, std::int32_t i, std::int32_t j) const {

@@ -117,6 +117,10 @@ class Sweep {
   // constant offsets.
   void sweep_runs(int k, const Phase& ph, LayerSums& sums);
 
+  // ca.lateral_ratio: the layer's in-layer contacts push their grains apart
+  // before any split (automaton.cpp).
+  void lateral(int k, const Phase& ph);
+
   // Interior sites, `normal`: per run, the frictionless shares of every site
   // (one vectorised loop, TripodKernel::frictionless_run), then the forces
   // c_j n_j added to the next layer (two more). Cell t0 - 1 of a site is

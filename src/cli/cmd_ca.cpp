@@ -82,6 +82,7 @@ nlohmann::json common_summary(const char* command, const Prepared& p) {
              {"periodic", p.setup.lattice.periodic},
              {"lattice_mu", p.setup.lattice.mu},
              {"lattice_mu_w", p.setup.lattice.mu_w},
+             {"lateral_ratio", p.setup.params.lateral_ratio},
              {"layers", p.setup.params.layers},
              {"layer_spacing_m", p.lattice.h()},
              {"sites_per_layer",

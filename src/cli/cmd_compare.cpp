@@ -265,8 +265,11 @@ int run_compare(const CommonOptions& opts) {
     // against LIGGGHTS: docs/validation.md): all grains in over 1 s at
     // 2 m/s from under the rim, then settled; the config's [dem] keys win.
     // A config that chooses its own insertion keeps all its [dem] keys.
+    // t_contact / 25, as the LIGGGHTS-checked deck runs (1e-5 s there), not
+    // the single command's cautious /50: half the cost of the reference.
     const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
-    std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)}};
+    std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)},
+                                                              {"dem.steps_per_contact", "25"}};
     if (!io::has_key(c.raw, "dem.insert"))
       defaults.insert(defaults.end(), {{"dem.insert", "rain"},
                                        {"dem.rate", std::to_string(grains)},

@@ -51,6 +51,8 @@ void validate(const DemParams& p) {
           "must be >= 1 (grain diameters; the lattice must not overlap)");
   require(p.initial_speed_m_s >= 0, "dem.initial_speed", p.initial_speed_m_s, "must be >= 0 (m/s)");
   if (p.dt_s) require(*p.dt_s > 0, "dem.dt", *p.dt_s, "must be positive (s)");
+  require(p.steps_per_contact >= kMinStepsPerContact && p.steps_per_contact <= 1e4, "dem.steps_per_contact",
+          p.steps_per_contact, "must be in [20, 1e4] (fewer steps do not resolve a collision)");
   if (p.skin_m) require(*p.skin_m > 0, "dem.skin", *p.skin_m, "must be positive (m)");
   require(p.settle_time_s >= 0, "dem.settle_time", p.settle_time_s, "must be >= 0 (s)");
   require(p.max_time_s > 0, "dem.max_time", p.max_time_s, "must be positive (s)");
@@ -68,7 +70,7 @@ void validate(const DemParams& p) {
 
 double resolve_time_step(const DemParams& p, double t_contact_s) {
   const double limit = t_contact_s / kMinStepsPerContact;
-  if (!p.dt_s) return t_contact_s / kDefaultStepsPerContact;
+  if (!p.dt_s) return t_contact_s / p.steps_per_contact;
   if (*p.dt_s > limit)
     throw InputError("dem.dt = " + num(*p.dt_s) + " s exceeds t_contact/" + num(kMinStepsPerContact) + " = " +
                      num(limit) + " s (t_contact = " + num(t_contact_s) + " s)");

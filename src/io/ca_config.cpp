@@ -40,6 +40,14 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
   s.lattice.grain_diameter_m = c.material.grain_diameter_m;
   s.lattice.mu = lattice_friction(raw, "ca.friction_angle", c.material.mu());
   s.lattice.mu_w = lattice_friction(raw, "ca.wall_friction_angle", c.material.mu_w());
+  // Beyond tan(phi) = sqrt 2 (phi = 54.74 deg, the complement of the
+  // contacts' 35.26 deg off the vertical) a contact's frictional part can
+  // point it upward: a support would be pulled up and p_v turn negative.
+  if (s.lattice.mu > std::sqrt(2.0) * (1 + 1e-12))
+    throw InputError(
+        describe(raw, has_key(raw, "ca.friction_angle") ? "ca.friction_angle" : "material.friction_angle") +
+        ": above 54.74 deg the lattice's contacts (35.26 deg off the vertical) could pull their "
+        "supports up; the automaton needs tan(phi) <= sqrt 2");
   s.lattice.periodic = read_bool(raw, "ca.periodic", false);
   if (s.lattice.periodic && c.shape != "rectangle" && c.shape != "square")
     throw InputError(describe(raw, "ca.periodic") + ": only for silo.shape = rectangle or square");
@@ -65,6 +73,16 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
     throw InputError(describe(raw, "ca.heap_x") + ", " + describe(raw, "ca.heap_y") +
                      ": apex outside the section");
   s.params.repose_angle_deg = c.material.repose_angle_deg;
+  s.params.lateral_ratio = read_double(raw, "ca.lateral_ratio", 0.0);
+  if (!(s.params.lateral_ratio >= 0.0 && s.params.lateral_ratio <= 3.0))
+    throw InputError(describe(raw, "ca.lateral_ratio") +
+                     ": must be in [0, 3] (sigma_h / sigma_v of the in-layer contacts)");
+  if (s.params.lateral_ratio > 0.0 && s.params.surface == ca::Surface::heap)
+    throw InputError(describe(raw, "ca.lateral_ratio") +
+                     ": not with ca.surface = heap (the lateral stress near a free slope is not the bed's)");
+  if (s.params.lateral_ratio > 0.0 && s.params.rule == ca::Rule::qmodel)
+    throw InputError(describe(raw, "ca.lateral_ratio") + ": the scalar q-model carries vertical loads only");
+  s.lattice.in_layer_contacts = s.params.lateral_ratio > 0.0;
   const double h = c.material.grain_diameter_m * std::sqrt(2.0 / 3.0);
   const double fill_layers = std::floor(c.silo.height_m / h * (1 + 1e-12));
   if (fill_layers > 1e8) throw InputError(describe(raw, "silo.height") + ": more than 1e8 grain layers");

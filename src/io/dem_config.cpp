@@ -51,6 +51,7 @@ dem::DemParams read_dem_params(const Config& c) {
   p.insert_speed_m_s = read_double(raw, "dem.insert_speed", p.insert_speed_m_s);
   p.initial_speed_m_s = read_double(raw, "dem.initial_speed", p.initial_speed_m_s);
   p.dt_s = optional_double(raw, "dem.dt");
+  p.steps_per_contact = read_double(raw, "dem.steps_per_contact", p.steps_per_contact);
   p.skin_m = optional_double(raw, "dem.skin");
   p.settle_time_s = read_double(raw, "dem.settle_time", p.settle_time_s);
   p.max_time_s = read_double(raw, "dem.max_time", p.max_time_s);

@@ -71,6 +71,8 @@ TEST(CaKeys, BadValuesExitTwoNamingTheKey) {
            {"ca.friction_angle=95", "ca.friction_angle = 95 (--set): must be in [0, 89]"},
            {"ca.wall_friction_angle=-1", "ca.wall_friction_angle = -1 (--set): must be in [0, 89]"},
            {"ca.wall_friction_angle=30", "ca.wall_friction_angle = 30 (--set): above the lattice's friction"},
+           // tan(55 deg) > sqrt 2: a contact could pull its support up
+           {"ca.friction_angle=55", "ca.friction_angle = 55 (--set): above 54.74 deg"},
            {"ca.packing_fraction=0.8", "ca.packing_fraction = 0.8 (--set): must be in (0, 0.7405]"}}) {
     const auto cfg = write_config("ca_keys_bad.ini", kSquare);
     const auto r = run_silo(

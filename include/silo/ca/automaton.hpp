@@ -30,6 +30,10 @@ struct CaParams {
   Vec2 heap_apex{0, 0};            // plan position of the heap's apex (surface = heap)
   double repose_angle_deg = 30.0;  // heap slope
   int random_max_tries = 16;       // draws of the `random` rule before it falls back
+  // ca.lateral_ratio lambda: the in-layer contacts' horizontal stress over
+  // the vertical (automaton.cpp, Sweep::lateral); 0 leaves them out, as
+  // the seed's automaton does. Needs LatticeOptions::in_layer_contacts.
+  double lateral_ratio = 0.0;
 };
 
 struct CaLayerResult {

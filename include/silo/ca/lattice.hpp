@@ -42,6 +42,9 @@ struct LatticeOptions {
   // the grain (the three touching ones and the three across the hollow, at
   // 54.7 deg from the vertical): the seed's non-unique case.
   int supports = 3;
+  // Build each phase's in-layer contact table (Phase::open_sides), which the
+  // lateral pass of ca.lateral_ratio needs; off, the lattice is as before.
+  bool in_layer_contacts = false;
 };
 
 // A run of consecutive fast-path cells: cell c in [begin, end) rests on cells
@@ -79,6 +82,11 @@ struct Ring {
   std::array<std::int32_t, 3> target{};
 };
 
+struct OpenSide {
+  std::int32_t cell = 0;
+  Vec2 toward_missing{0, 0};
+};
+
 struct Phase {
   std::int32_t cells = 0;
   std::vector<Vec2> position;          // plan position of each cell, m
@@ -86,6 +94,11 @@ struct Phase {
   std::vector<Run> runs;
   std::vector<BoundarySite> boundary;
   std::vector<SixSite> six;  // supports = 6 only (then `runs` is empty)
+  // With LatticeOptions::in_layer_contacts: the material cells that miss
+  // some of their six in-layer neighbours (beside a wall or a hole), each
+  // with the sum of the unit plan vectors toward the missing ones.
+  std::vector<OpenSide> open_sides;
+  bool has_in_layer = false;
 };
 
 class Lattice {
@@ -118,6 +131,7 @@ class Lattice {
  private:
   void build_phase(int p, const geometry::SiloSection& s, const LatticeOptions& opt);
   void build_periodic(const geometry::SiloSection& s);
+  void build_in_layer(int p);
 
   double d_, h_;
   Vec2 origin_;

@@ -47,7 +47,7 @@ struct Knobs {
 // The search box; the smooth wall also needs wall <= friction (a wall
 // rougher than the solid would shear the solid).
 struct Bounds {
-  double friction_lo_deg = 2.0, friction_hi_deg = 70.0;
+  double friction_lo_deg = 2.0, friction_hi_deg = 54.5;  // below 54.74 (io/ca_config.cpp)
   double wall_lo_deg = 0.0, wall_hi_deg = 60.0;
 };
 

@@ -37,7 +37,8 @@ struct DemParams {
   std::optional<double> inlet_diameter_m;  // absent: 6 d
   std::optional<double> insert_height_m;   // highest insertion centre; absent: silo height - d/2
   double insert_speed_m_s = 0.0;           // downward speed of an inserted grain
-  std::optional<double> dt_s;              // absent: t_contact / kDefaultStepsPerContact
+  std::optional<double> dt_s;              // absent: t_contact / steps_per_contact
+  double steps_per_contact = kDefaultStepsPerContact;  // dt = t_contact / this when dt_s is absent
   std::optional<double> skin_m;            // absent: d / 2
   double settle_time_s = 0.2;              // the stop test starts after this time
   double max_time_s = 2.0;                 // time limit of filling + settling
@@ -57,7 +58,7 @@ struct DemParams {
 // Throws InputError naming the dem.* key, the value and the limit.
 void validate(const DemParams& p);
 
-// The time step to use: dt_s, or t_contact / 50. Throws InputError
+// The time step to use: dt_s, or t_contact / steps_per_contact. Throws InputError
 //   "dem.dt = 2e-4 s exceeds t_contact/20 = 1.29e-5 s (t_contact = 2.57e-4 s)".
 double resolve_time_step(const DemParams& p, double t_contact_s);
 
