@@ -101,7 +101,7 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
   dem_opts.command = "dem";
   dem_opts.out_dir = opts.out_dir / "dem";
   dem_opts.resume = false;
-  const ModelRun run = run_dem_files(dem_opts, c);
+  const io::RunResult run = run_dem_files(dem_opts, c);
   return reference_from(io::profile_columns(run.profile), run.summary,
                         "the DEM run in " + dem_opts.out_dir.string());
 }

@@ -84,7 +84,6 @@ CommonOptions sub(const CommonOptions& opts, const char* command) {
 
 struct Entry {
   io::ModelProfile model;
-  nlohmann::json summary;  // the model's own summary
   io::Validity validity;
   double seconds = 0.0;
   double d_m = 0.0;
@@ -92,20 +91,20 @@ struct Entry {
   double packing = 0.0;
 };
 
-Entry entry(const std::string& name, ModelRun&& run, const io::Config& ran_on, double s, double gamma,
-            double seconds, double packing, double wall_fraction) {
+// A model's entry from its run result alone: its unit weight rho_s g phi
+// takes the packing its own run has (DESIGN §2).
+Entry entry(const std::string& name, io::RunResult&& run, const io::Config& ran_on, double s) {
   Entry e;
   e.model.name = name;
   e.model.profile = std::move(run.profile);
   e.model.scale = s;
   e.model.hydraulic_radius_m = ran_on.silo.section.hydraulic_radius_m();
-  e.model.gamma_N_m3 = gamma;
-  e.summary = std::move(run.summary);
-  e.validity = run.validity;
-  e.seconds = seconds;
-  e.d_m = ran_on.material.grain_diameter_m;
-  e.packing = packing;
-  e.wall_fraction = wall_fraction;
+  e.model.gamma_N_m3 = ran_on.material.density_kg_m3 * gravity_m_s2 * run.packing_fraction;
+  e.validity = std::move(run.validity);
+  e.seconds = run.seconds;
+  e.d_m = run.grain_diameter_m;
+  e.packing = run.packing_fraction;
+  e.wall_fraction = run.totals.wall_fraction;
   return e;
 }
 
@@ -146,15 +145,6 @@ void add_distribution_factors(Entry& e) {
     if (name.rfind("D_w", 0) == 0) e.model.ratios.emplace_back(name, name + "_" + e.model.name);
 }
 
-double json_or(const nlohmann::json& j, std::initializer_list<const char*> path, double fallback) {
-  const nlohmann::json* p = &j;
-  for (const char* k : path) {
-    if (!p->contains(k)) return fallback;
-    p = &(*p)[k];
-  }
-  return p->is_number() ? p->get<double>() : fallback;
-}
-
 nlohmann::json model_json(const Entry& e, double real_R, double mu_w) {
   // The Janssen fit of the model's p_h at the real silo (its dimensionless
   // profile at the real A/U).
@@ -179,6 +169,77 @@ nlohmann::json model_json(const Entry& e, double real_R, double mu_w) {
           {"invalid_reasons", e.validity.reasons}};
 }
 
+// compare.calibration names a calibration.ini whose [ca] keys are valid:
+// bad input fails before any model runs.
+void check_calibration_file(const io::Config& c) {
+  if (!io::has_key(c.raw, "compare.calibration")) return;
+  io::RawConfig probe = c.raw;
+  const std::filesystem::path file = io::read_word(c.raw, "compare.calibration", "");
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError(io::describe(c.raw, "compare.calibration") +
+                     ": no such file (a calibration.ini of silo calibrate)");
+  merge_config_file(probe, file);
+  io::read_ca_setup(io::build_config(probe), ca::Rule::random);
+}
+
+// The ensemble's band in the table: its lowest and highest p_h quantile.
+void carry_ensemble_band(Entry& ens) {
+  std::vector<std::string> q;
+  for (const auto& name : ens.model.profile.extra_order)
+    if (name.rfind("p_h_q", 0) == 0) q.push_back(name);
+  if (q.size() >= 2)
+    ens.model.extra = {{q.front(), "p_h_ensemble_" + q.front().substr(4, q.front().size() - 7)},
+                       {q.back(), "p_h_ensemble_" + q.back().substr(4, q.back().size() - 7)}};
+}
+
+// The DEM's keys over the config's at the scale s_dem. Rain-filled by default
+// (configs/compare_square.ini, cross-checked against LIGGGHTS:
+// docs/validation.md): all grains in over 1 s at 2 m/s from under the rim,
+// then settled; the config's [dem] keys win. A config that chooses its own
+// insertion keeps all its [dem] keys.
+std::vector<std::pair<std::string, std::string>> dem_sets(const io::Config& c, double n_fill, double s_dem) {
+  const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
+  std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)}};
+  if (!io::has_key(c.raw, "dem.insert"))
+    defaults.insert(defaults.end(), {{"dem.insert", "rain"},
+                                     {"dem.rate", std::to_string(grains)},
+                                     {"dem.insert_speed", "2"},
+                                     {"dem.settle_time", "1.2"},
+                                     {"dem.max_time", "3"}});
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (const auto& [key, value] : defaults)
+    if (!io::has_key(c.raw, key)) sets.emplace_back(key, value);
+  return sets;
+}
+
+// A model with fewer than two depths below its surface has no profile to
+// compare: left out of the table, and the comparison says so.
+void drop_shallow(std::vector<Entry>& models, io::Validity& validity) {
+  std::erase_if(models, [&](const Entry& e) {
+    const auto depths = std::count_if(e.model.profile.rows.begin(), e.model.profile.rows.end(),
+                                      [](const LayerRow& row) { return row.z_m > 0.0; });
+    if (depths >= 2) return false;
+    validity.reasons.push_back(e.model.name + ": " + std::to_string(depths) +
+                               " depths below its surface, too few to compare; left out");
+    return true;
+  });
+}
+
+void print_table(const std::vector<Entry>& models, const nlohmann::json& per, const std::string& ref_name) {
+  std::printf("%-14s %7s %9s %9s %9s %9s %8s\n", "model", "scale", "p_h/ref", "p_w/ref", "p_v/ref", "rms p_h",
+              "seconds");
+  for (const auto& e : models) {
+    const auto& j = per[e.model.name];
+    auto num = [&](const char* q, const char* k) {
+      const std::string key = "against_" + ref_name;
+      return j.contains(key) && j[key][q][k].is_number() ? j[key][q][k].get<double>() : 1.0;
+    };
+    std::printf("%-14s %7.3g %9.3f %9.3f %9.3f %9.3f %8.3g\n", e.model.name.c_str(), e.model.scale,
+                num("p_h", "deep_ratio"), num("p_w", "deep_ratio"), num("p_v", "deep_ratio"),
+                e.model.name == ref_name ? 0.0 : num("p_h", "rms_relative_to_max"), e.seconds);
+  }
+}
+
 }  // namespace
 
 int run_compare(const CommonOptions& opts) {
@@ -186,16 +247,7 @@ int run_compare(const CommonOptions& opts) {
   const io::Config c = load_config(opts);
   io::require_flat_floor(c, "silo compare (its CA and deposition model)");
   const Budget b = read_budget(c);
-  // Bad input fails before any model runs.
-  if (io::has_key(c.raw, "compare.calibration")) {
-    io::RawConfig probe = c.raw;
-    const std::filesystem::path file = io::read_word(c.raw, "compare.calibration", "");
-    if (!std::filesystem::is_regular_file(file))
-      throw InputError(io::describe(c.raw, "compare.calibration") +
-                       ": no such file (a calibration.ini of silo calibrate)");
-    merge_config_file(probe, file);
-    io::read_ca_setup(io::build_config(probe), ca::Rule::random);
-  }
+  check_calibration_file(c);
   io::ensure_output_dir(opts.out_dir);
   const double R = c.silo.section.hydraulic_radius_m();
   const double d = c.material.grain_diameter_m;
@@ -215,27 +267,13 @@ int run_compare(const CommonOptions& opts) {
   const double s_ens = scale_for(updates * runs_n / (3e7 * threads), share);
   const double s_cal = scale_for(updates * runs_n / (3e6 * threads), share);
   auto run_ca_model = [&](const char* name, const io::Config& cc, double s, bool ensemble) {
-    const auto t = Clock::now();
     const CommonOptions o = sub(opts, name);
-    ModelRun run = ensemble ? run_ensemble_files(o, cc) : run_ca_files(o, cc);
-    const double phi = run.summary["references"]["packing_fraction"];
-    const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
-    return entry(name, std::move(run), cc, s, cc.material.density_kg_m3 * gravity_m_s2 * phi,
-                 seconds_since(t), phi, wall);
+    return entry(name, ensemble ? run_ensemble_files(o, cc) : run_ca_files(o, cc), cc, s);
   };
   models.push_back(run_ca_model("ca", scaled(c, s_ca, {}), s_ca, false));
   const std::string runs = std::to_string(b.ensemble_runs);
   Entry ens = run_ca_model("ensemble", scaled(c, s_ens, {{"ensemble.runs", runs}}), s_ens, true);
-  {
-    const auto& cols = ens.model.profile.extra_order;
-    std::vector<std::string> q;
-    for (const auto& name : cols)
-      if (name.rfind("p_h_q", 0) == 0) q.push_back(name);
-    if (q.size() >= 2) {
-      ens.model.extra = {{q.front(), "p_h_ensemble_" + q.front().substr(4, q.front().size() - 7)},
-                         {q.back(), "p_h_ensemble_" + q.back().substr(4, q.back().size() - 7)}};
-    }
-  }
+  carry_ensemble_band(ens);
   models.push_back(std::move(ens));
 
   // The deposition model: a grain costs about 1e-5 s.
@@ -246,46 +284,18 @@ int run_compare(const CommonOptions& opts) {
         scaled(c, s_dep,
                {{"deposit.fill_height", io::format_double(s_dep * c.silo.height_m)},
                 {"deposit.grains", std::to_string(std::int64_t(2 * n_fill * s_dep * s_dep * s_dep) + 100)}});
-    const auto t = Clock::now();
-    ModelRun run = run_deposit_files(sub(opts, "deposit"), cd);
-    const double phi = run.summary["bulk"]["packing_fraction"];
-    const double wall = json_or(run.summary, {"totals", "wall_vertical_N"}, 0.0) /
-                        json_or(run.summary, {"totals", "weight_N"}, 1.0);
-    Entry e = entry("deposit", std::move(run), cd, s_dep, cd.material.density_kg_m3 * gravity_m_s2 * phi,
-                    seconds_since(t), phi, wall);
+    Entry e = entry("deposit", run_deposit_files(sub(opts, "deposit"), cd), cd, s_dep);
     add_distribution_factors(e);
     models.push_back(std::move(e));
   }
 
   // The DEM, the reference.
-  std::size_t reference = 0;  // Janssen, without a DEM
   const double s_dem = scale_for(n_fill, double(b.dem_grains));
   if (!opts.no_dem) {
-    // Rain-filled by default (configs/compare_square.ini, cross-checked
-    // against LIGGGHTS: docs/validation.md): all grains in over 1 s at
-    // 2 m/s from under the rim, then settled; the config's [dem] keys win.
-    // A config that chooses its own insertion keeps all its [dem] keys.
-    const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
-    std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)}};
-    if (!io::has_key(c.raw, "dem.insert"))
-      defaults.insert(defaults.end(), {{"dem.insert", "rain"},
-                                       {"dem.rate", std::to_string(grains)},
-                                       {"dem.insert_speed", "2"},
-                                       {"dem.settle_time", "1.2"},
-                                       {"dem.max_time", "3"}});
-    std::vector<std::pair<std::string, std::string>> sets;
-    for (const auto& [key, value] : defaults)
-      if (!io::has_key(c.raw, key)) sets.emplace_back(key, value);
-    const io::Config cm = scaled(c, s_dem, sets);
-    const auto t = Clock::now();
-    ModelRun run = run_dem_files(sub(opts, "dem"), cm);
-    const double phi = run.summary["packing"]["bulk"];
-    const double wall = json_or(run.summary, {"totals", "wall_fraction"}, std::nan(""));
-    Entry e = entry("dem", std::move(run), cm, s_dem, cm.material.density_kg_m3 * gravity_m_s2 * phi,
-                    seconds_since(t), phi, wall);
+    const io::Config cm = scaled(c, s_dem, dem_sets(c, n_fill, s_dem));
+    Entry e = entry("dem", run_dem_files(sub(opts, "dem"), cm), cm, s_dem);
     add_distribution_factors(e);
     models.push_back(std::move(e));
-    reference = models.size() - 1;
   }
 
   // The calibrated CA: compare.calibration's fragment, else one fitted now
@@ -312,18 +322,9 @@ int run_compare(const CommonOptions& opts) {
         "ca_calibrated", scaled(io::build_config(raw), s_cal, {{"ensemble.runs", runs}}), s_cal, true));
   }
 
-  // A model with fewer than two depths below its surface has no profile to
-  // compare: left out of the table, and the comparison says so.
   io::Validity validity;
-  std::erase_if(models, [&](const Entry& e) {
-    const auto depths = std::count_if(e.model.profile.rows.begin(), e.model.profile.rows.end(),
-                                      [](const LayerRow& row) { return row.z_m > 0.0; });
-    if (depths >= 2) return false;
-    validity.reasons.push_back(e.model.name + ": " + std::to_string(depths) +
-                               " depths below its surface, too few to compare; left out");
-    return true;
-  });
-  reference = 0;
+  drop_shallow(models, validity);
+  std::size_t reference = 0;  // Janssen, without a DEM
   for (std::size_t m = 0; m < models.size(); ++m)
     if (models[m].model.name == "dem") reference = m;
 
@@ -361,18 +362,7 @@ int run_compare(const CommonOptions& opts) {
   if (!opts.quiet) {
     std::printf("compare: %zu models on z/(A/U) = %.3g .. %.3g, against %s, in %.3g s\n", models.size(),
                 table.zeta_from, table.zeta_to, ref_name.c_str(), s["elapsed_s"].get<double>());
-    std::printf("%-14s %7s %9s %9s %9s %9s %8s\n", "model", "scale", "p_h/ref", "p_w/ref", "p_v/ref",
-                "rms p_h", "seconds");
-    for (const auto& e : models) {
-      const auto& j = per[e.model.name];
-      auto num = [&](const char* q, const char* k) {
-        const std::string key = "against_" + ref_name;
-        return j.contains(key) && j[key][q][k].is_number() ? j[key][q][k].get<double>() : 1.0;
-      };
-      std::printf("%-14s %7.3g %9.3f %9.3f %9.3f %9.3f %8.3g\n", e.model.name.c_str(), e.model.scale,
-                  num("p_h", "deep_ratio"), num("p_w", "deep_ratio"), num("p_v", "deep_ratio"),
-                  e.model.name == ref_name ? 0.0 : num("p_h", "rms_relative_to_max"), e.seconds);
-    }
+    print_table(models, per, ref_name);
     std::printf(
         "wrote %s/compare_layers.csv, compare_summary.json (each model's own files in its subdirectory)\n",
         opts.out_dir.c_str());

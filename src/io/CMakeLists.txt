@@ -8,6 +8,10 @@ add_library(silo_io
   vtk.cpp
   references.cpp
   summary.cpp
+  run_result.cpp
+  ca_result.cpp
+  deposit_result.cpp
+  dem_result.cpp
   comparison.cpp
   ca_config.cpp
   dem_config.cpp

@@ -57,6 +57,36 @@ nlohmann::json material_json(const Config& c) {
   return j;
 }
 
+nlohmann::json summary_header(const char* command, const Config& c, const ReferenceSetup& ref) {
+  nlohmann::json s;
+  s["command"] = command;
+  s["inputs"] = inputs_json(c.raw);
+  s["geometry"] = geometry_json(c);
+  s["material"] = material_json(c);
+  s["references"] = reference_summary(ref);
+  return s;
+}
+
+nlohmann::json fit_json(const reference::JanssenFit& f) {
+  nlohmann::json j = {{"status", reference::to_string(f.status)},
+                      {"valid", f.determined()},
+                      {"r2", f.r2},
+                      {"points", f.points},
+                      {"z_from_m", f.z_from_m},
+                      {"z_to_m", f.z_to_m},
+                      {"criteria",
+                       {{"min_points", reference::kFitMinPoints},
+                        {"min_r2", reference::kFitMinR2},
+                        {"z0", "within the fitted depths"}}}};
+  if (f.determined()) {
+    j.update({{"p_sat_Pa", f.p_sat_Pa}, {"z0_m", f.z0_m}, {"K_eff", f.K_eff}});
+  } else {
+    j["reason"] = f.reason;
+    if (f.status == reference::FitStatus::not_saturated) j["z0_lower_bound_m"] = f.z_to_m;
+  }
+  return j;
+}
+
 double peak_rss_MiB() {
   std::ifstream in("/proc/self/status");
   std::string line;

@@ -1,0 +1,38 @@
+#pragma once
+// `silo dem`'s run result (dem_summary.json) from the engine and its fill's
+// result: the band profile with its references, the fit of the vertical
+// walls' p_h, the totals over the averaging window and the reasons a
+// finished fill is not a result (issue 16).
+
+#include <cstdint>
+#include <string>
+
+#include "silo/dem/filling.hpp"
+#include "silo/dem/params.hpp"
+#include "silo/io/config.hpp"
+#include "silo/io/run_result.hpp"
+
+namespace silo::io {
+
+// What the command knew of its run besides the engine and the fill's state:
+// its seed, where it started, and what its observers recorded.
+struct DemRunLog {
+  std::uint64_t seed = 1;
+  std::uint64_t first_step = 0;   // the engine's step when this process started (a resume's)
+  std::string resumed_from;       // the checkpoint it resumed from; empty for a fresh run
+  std::uint64_t checkpoints = 0;  // written by this process
+  std::size_t vtk_frames = 0;
+  double energy_inserted_J = 0.0;  // the energy log's last row
+  double energy_error_J = 0.0;
+  int threads = 1;
+  RunTimes times;  // run_s and cpu_s of the steps in this process
+};
+
+RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built,
+                     const dem::FillResult& r, const DemRunLog& log);
+
+// dem_discharge.csv: the discharged mass since the outlet opened, with the
+// run's validity mark.
+std::string dem_discharge_csv(const dem::FillState& st, const Validity& v);
+
+}  // namespace silo::io

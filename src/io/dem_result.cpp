@@ -1,0 +1,228 @@
+#include "silo/io/dem_result.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "silo/dem/discharge.hpp"
+#include "silo/dem/repose.hpp"
+#include "silo/io/output.hpp"
+#include "silo/io/references.hpp"
+#include "silo/io/summary.hpp"
+
+namespace silo::io {
+namespace {
+
+// A settled bed's wall and floor forces carry its weight to within the
+// window's residual motion: the stop test asks for an unbalanced-force ratio
+// below 1 % (dem.settle_unbalanced), and a bed that passes it balances far
+// better (measured: 5.5e-5 for configs/goda_ebert.ini's 2,000 grains, 3e-4
+// for the dem_heap.ini heap). A larger balance error means grains still
+// falling or bouncing in the window.
+constexpr double kBalanceTolerance = 0.02;
+
+// The reasons a finished fill is not a result (issue 16).
+Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, double balance_error) {
+  Validity v;
+  char buf[320];
+  if (r.stop == dem::StopReason::time_limit) {
+    std::snprintf(buf, sizeof buf,
+                  "did not settle by dem.max_time = %g s: unbalanced-force ratio %.3g (settled below "
+                  "dem.settle_unbalanced = %g), E_kin/(N m g d) = %.3g (below dem.settle_kinetic = %g)",
+                  p.max_time_s, r.at_stop.unbalanced, p.settle_unbalanced, r.at_stop.kinetic_ratio,
+                  p.settle_kinetic);
+    v.reasons.push_back(buf);
+  }
+  if (p.insert != "lattice" && r.insert.inserted < p.grains) {
+    std::snprintf(buf, sizeof buf, "only %llu of dem.grains = %llu grains were inserted",
+                  static_cast<unsigned long long>(r.insert.inserted),
+                  static_cast<unsigned long long>(p.grains));
+    v.reasons.push_back(buf);
+  }
+  if (!(std::abs(balance_error) <= kBalanceTolerance)) {
+    std::snprintf(buf, sizeof buf,
+                  "the wall and floor forces carry the weight to %.3g, more than the tolerance %g: the bed "
+                  "was still moving in the averaging window",
+                  balance_error, kBalanceTolerance);
+    v.reasons.push_back(buf);
+  }
+  return v;
+}
+
+// The summary's "discharge": the discharged mass over time, the steady mass
+// flow rate and Beverloo's for a circular outlet.
+nlohmann::json discharge_json(const dem::FillState& st, const Config& c, double rho_bulk, double d,
+                              std::size_t grains_left) {
+  const dem::FlowRate w = dem::steady_flow_rate(st.discharge_t_s, st.discharge_kg);
+  const auto& o = c.silo.outlet;
+  const bool circle = o.shape == geometry::OutletShape::circle;
+  const double w_b = circle ? dem::beverloo_kg_s(rho_bulk, o.size_m, d) : 0.0;
+  nlohmann::json j = {
+      {"opened_at_s", st.discharge_open_s},
+      {"discharged_kg", st.discharge_kg.empty() ? 0.0 : st.discharge_kg.back()},
+      {"grains_left", grains_left},
+      {"mass_flow_kg_s", w.ok ? nlohmann::json(w.kg_s) : nlohmann::json()},
+      {"fit",
+       {{"r2", w.r2},
+        {"from_s", w.from_s - st.discharge_open_s},
+        {"to_s", w.to_s - st.discharge_open_s},
+        {"points", w.points}}},
+      {"rule", "least-squares slope of the discharged mass between 20 % and 80 % of the total"},
+      {"beverloo_kg_s", circle ? nlohmann::json(w_b) : nlohmann::json()},
+      {"beverloo", "W = 0.58 rho_b sqrt(g) (D - 1.5 d)^2.5, rho_b = rho_s packing_bulk (circular outlets)"}};
+  if (circle && w.ok && w_b > 0) j["ratio_to_beverloo"] = w.kg_s / w_b;
+  return j;
+}
+
+nlohmann::json repose_json(const dem::Engine& engine, const dem::Inserter& in, const Config& c) {
+  const dem::ReposeFit rf =
+      dem::measure_repose(engine.grains(), c.silo.section, in.centre(), c.material.grain_diameter_m);
+  return {{"ok", rf.ok},
+          {"angle_deg", rf.ok ? nlohmann::json(rf.angle_deg) : nlohmann::json()},
+          {"slope", rf.slope},
+          {"apex_height_m", rf.apex_m},
+          {"r2", rf.r2},
+          {"rings", rf.rings},
+          {"fit_from_m", rf.from_m},
+          {"fit_to_m", rf.to_m},
+          {"axis_m", {in.centre().x(), in.centre().y()}},
+          {"rule",
+           "surface height (highest grain top per ~2 d sector, mean per ring of width d) vs "
+           "distance from the fill axis, least squares from 1.5 d to the toe or 2 d off the wall"}};
+}
+
+nlohmann::json insertion_json(const dem::DemParams& p, const dem::Inserter* in, const dem::InsertState& s) {
+  nlohmann::json j = {{"mode", p.insert}};
+  if (in)
+    j.update({{"rate_grains_s", in->rate_grains_s()},
+              {"inserted", s.inserted},
+              {"deferred", s.deferred},
+              {"last_batch_s", s.last_insert_s},
+              {"batch_steps", in->batch_steps()},
+              {"slab_m", in->slab_m()}});
+  return j;
+}
+
+nlohmann::json params_json(const dem::DemParams& p, const dem::SiloEngine& built) {
+  const auto& setup = built.engine.setup();
+  return {{"contact", p.contact},
+          {"youngs_modulus_Pa", p.law.youngs_modulus_Pa},
+          {"poisson_ratio", p.law.poisson_ratio},
+          {"restitution", p.law.restitution},
+          {"friction", p.friction},
+          {"wall_friction", p.wall_friction},
+          {"rolling_friction", p.rolling_friction},
+          {"damping_1_s", p.damping_1_s},
+          {"dt_s", setup.dt_s},
+          {"t_contact_s", built.t_contact_s},
+          {"steps_per_contact", built.t_contact_s / setup.dt_s},
+          {"skin_m", setup.skin_m}};
+}
+
+// Timing and throughput of the steps this process ran.
+void add_timing(nlohmann::json& s, const dem::Engine& engine, const DemRunLog& log) {
+  const double n = double(engine.grains().size());
+  const std::uint64_t steps_run = engine.steps() - log.first_step;
+  s["threads"] = log.threads;
+  s["elapsed_s"] = log.times.elapsed_s;
+  s["run_s"] = log.times.run_s;
+  s["grain_steps_per_s"] = n * double(steps_run) / std::max(log.times.run_s, 1e-9);
+  s["cpu_s"] = log.times.cpu_s;  // on a shared machine: grain-steps per CPU second = grains * steps / cpu_s
+  s["grain_steps_per_cpu_s"] = n * double(steps_run) / std::max(log.times.cpu_s, 1e-9);
+  s["memory_bytes_per_grain"] = double(engine.memory_bytes()) / n;
+}
+
+}  // namespace
+
+RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built,
+                     const dem::FillResult& r, const DemRunLog& log) {
+  const dem::Engine& engine = built.engine;
+  const dem::Inserter* inserter = built.inserter ? &*built.inserter : nullptr;
+  const std::size_t n = engine.grains().size();
+  RunResult out;
+  out.profile = dem::band_profile(r.sums, r.layout);
+  // A bed that has not settled (a short run) may have no bulk slab to measure.
+  const double phi_ref = r.layout.packing_bulk > 0 ? r.layout.packing_bulk : c.reference.packing_fraction;
+  auto ref = make_reference_setup(c, phi_ref);
+  // EN 1991-4's h_c is the settled fill's height above the floor or the
+  // hopper top (z = 0 in DEM coordinates), not the wall's; the hopper's bands
+  // get the hopper references, the transition lying h_c below the surface.
+  set_fill_height(ref, r.layout.surface_z_m);
+  add_reference_columns(out.profile, ref);
+  out.fit = fit_p_h(out.profile, p.wall_friction, c.silo.section.hydraulic_radius_m(), &ref);
+
+  const double samples = std::max(1, r.sums.samples);
+  RunTotals& t = out.totals;
+  t.weight_N = r.sums.weight_N;
+  t.floor_N = r.sums.floor_N / samples;
+  t.wall_vertical_N = r.sums.wall_vertical_N_total / samples;
+  t.wall_normal_N = r.sums.wall_normal_N_total / samples;
+  t.wall_fraction = r.sums.wall_vertical_N_total / samples / r.sums.weight_N;
+  t.balance_error = (r.sums.floor_N + r.sums.wall_vertical_N_total) / samples / r.sums.weight_N - 1.0;
+  out.validity = fill_validity(r, p, t.balance_error);
+
+  nlohmann::json s = summary_header("dem", c, ref);
+  s["dem"] = params_json(p, built);
+  s["counts"] = {{"grains", n},
+                 {"steps", engine.steps()},
+                 {"neighbour_builds", engine.lists().builds},
+                 {"bands", r.layout.bands},
+                 {"samples", r.sums.samples}};
+  s["stop"] = {{"reason", dem::to_string(r.stop)},
+               {"time_s", r.stop_time_s},
+               {"unbalanced_ratio", r.at_stop.unbalanced},
+               {"kinetic_ratio", r.at_stop.kinetic_ratio},
+               {"end_time_s", engine.time_s()}};
+  s["totals"] = {
+      {"weight_N", t.weight_N},
+      {"floor_N", t.floor_N},
+      {"wall_vertical_N", t.wall_vertical_N},
+      {"wall_normal_N", t.wall_normal_N},
+      {"floor_fraction", r.sums.floor_N / samples / r.sums.weight_N},
+      {"wall_fraction", t.wall_fraction},
+      {"balance_error", t.balance_error},
+      {"balance_tolerance", kBalanceTolerance},
+      {"mobilised_wall_friction",
+       r.sums.wall_normal_N_total > 0 ? r.sums.wall_vertical_N_total / r.sums.wall_normal_N_total : 0.0}};
+  s["packing"] = {{"bulk", r.layout.packing_bulk},
+                  {"references", phi_ref},
+                  {"surface_height_m", r.layout.surface_z_m},
+                  {"rule", "H_fill = V_solid / (A phi_bulk), phi_bulk over 0.2..0.8 of the top height"}};
+  s["energy"] = {{"inserted_J", log.energy_inserted_J},
+                 {"balance_error_J", log.energy_error_J},
+                 {"balance_error_relative_to_inserted",
+                  log.energy_inserted_J != 0 ? log.energy_error_J / log.energy_inserted_J : 0.0}};
+  s["vtk"] = {{"every_steps", p.vtk_every},
+              {"frames", log.vtk_frames},
+              {"collection", log.vtk_frames ? "dem_grains.pvd" : ""}};
+  s["seed"] = log.seed;
+  s["insertion"] = insertion_json(p, inserter, r.insert);
+  if (inserter && inserter->point()) s["repose"] = repose_json(engine, *inserter, c);
+  if (p.discharge_at_s)
+    s["discharge"] = discharge_json(r, c, c.material.density_kg_m3 * r.layout.packing_bulk,
+                                    c.material.grain_diameter_m, n);
+  s["checkpoints"] = {{"every_steps", p.checkpoint_every},
+                      {"written", log.checkpoints},
+                      {"resumed_from", log.resumed_from},
+                      {"resumed_at_step", log.first_step}};
+  s["fit"] = {{"p_h", fit_json(out.fit)}};
+  add_timing(s, engine, log);
+  out.validity.add_to(s);
+
+  out.packing_fraction = phi_ref;
+  out.grain_diameter_m = c.material.grain_diameter_m;
+  out.counts = s["counts"];
+  out.seconds = log.times.elapsed_s;
+  out.summary = std::move(s);
+  return out;
+}
+
+std::string dem_discharge_csv(const dem::FillState& st, const Validity& v) {
+  std::string csv = v.csv_comment() + "t_s,discharged_kg\n";
+  for (std::size_t i = 0; i < st.discharge_t_s.size(); ++i)
+    csv += format_double(st.discharge_t_s[i] - st.discharge_open_s) + "," +
+           format_double(st.discharge_kg[i]) + "\n";
+  return csv;
+}
+
+}  // namespace silo::io
