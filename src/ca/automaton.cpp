@@ -246,9 +246,19 @@ void Sweep::finish(CaResult& res) {
     res.floor_N -= f.z();
     if (opt_.keep_floor) res.floor.push_back({floor.position[c], f});
   }
+  // Every split is exact and within its friction cones, yet contacts
+  // steeper than the friction's complement (the ring's, 54.7 deg off the
+  // vertical, for phi > 35.3 deg) can push their supports up, and strongly
+  // leaning loads (ca.lateral_ratio) can feed on that into a self-stressed
+  // state whose loads grow layer by layer without bound while the walls
+  // hold them. A layer's vertical load then leaves [0, W_above] far: below
+  // zero, or above twice the weight above (walls that hold the bed down
+  // add to it, but not a second weight).
   for (const auto& l : res.layers) {
     res.weight_N += l.weight_N;
     res.wall_vertical_N += l.wall_vertical_N;
+    if (!(l.vertical_load_N >= -1e-9 * res.weight_N && l.vertical_load_N <= 2.0 * res.weight_N))
+      ++counters_.unphysical_layers;
   }
   res.counters = counters_;
   if (par_.surface == Surface::heap) res.surface_offset_m = surface_offset(res);

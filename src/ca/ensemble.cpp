@@ -222,6 +222,7 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
       out.counters.friction_fallbacks += c.friction_fallbacks;
       out.counters.random_fallbacks += c.random_fallbacks;
       out.counters.infeasible += c.infeasible;
+      out.counters.unphysical_layers += c.unphysical_layers;
       out.counters.relaxed += c.relaxed;
       out.counters.lateral_friction += c.lateral_friction;
       out.counters.wall_reversed += c.wall_reversed;

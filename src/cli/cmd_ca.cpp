@@ -40,10 +40,14 @@ void print_ca(const io::CaInputs& in, const ca::CaResult& r, const io::RunResult
               ca::to_string(in.setup.params.rule), in.setup.params.layers,
               static_cast<long long>(in.lattice.material_sites(0)),
               run.summary["site_updates_per_s"].get<double>());
-  std::printf("weight %.6g N = wall %.6g N + floor %.6g N (residual %.2e); wall carries %.1f %%\n",
-              r.weight_N, r.wall_vertical_N, r.floor_N, r.balance_residual(),
-              100 * r.wall_vertical_N / r.weight_N);
-  print_fit("p_h", run.fit, in.config.silo.section.hydraulic_radius_m());
+  if (run.validity.valid()) {
+    std::printf("weight %.6g N = wall %.6g N + floor %.6g N (residual %.2e); wall carries %.1f %%\n",
+                r.weight_N, r.wall_vertical_N, r.floor_N, r.balance_residual(),
+                100 * r.wall_vertical_N / r.weight_N);
+    print_fit("p_h", run.fit, in.config.silo.section.hydraulic_radius_m());
+  } else {
+    std::printf("ca: the result is not valid (on stderr and in ca_summary.json)\n");
+  }
   if (c.relaxed > 0)
     std::printf(
         "note: %lld of %lld site loads lay outside their supports' friction cones; their friction "
@@ -68,8 +72,10 @@ io::RunResult run_ca_files(const CommonOptions& opts, const io::Config& config) 
   const double run_s = seconds_since(t_run);
   io::RunResult run = io::ca_result(in, r, ro.seed, {seconds_since(t0), run_s, 0.0});
 
-  io::write_stream_atomic(opts.out_dir / "ca_layers.csv",
-                          [&](std::ostream& o) { io::write_profile_csv(o, run.profile); });
+  io::write_stream_atomic(opts.out_dir / "ca_layers.csv", [&](std::ostream& o) {
+    o << run.validity.csv_comment();
+    io::write_profile_csv(o, run.profile);
+  });
   io::write_stream_atomic(opts.out_dir / "ca_floor.csv",
                           [&](std::ostream& o) { io::write_ca_floor_csv(o, r); });
   io::write_json_atomic(opts.out_dir / "ca_summary.json", run.summary);
@@ -104,8 +110,10 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   const double run_s = seconds_since(t_run);
   io::RunResult run = io::ensemble_result(in, r, e, eo, {seconds_since(t0), run_s, 0.0});
 
-  io::write_stream_atomic(opts.out_dir / "ensemble_layers.csv",
-                          [&](std::ostream& o) { io::write_profile_csv(o, run.profile); });
+  io::write_stream_atomic(opts.out_dir / "ensemble_layers.csv", [&](std::ostream& o) {
+    o << run.validity.csv_comment();
+    io::write_profile_csv(o, run.profile);
+  });
   io::write_json_atomic(opts.out_dir / "ensemble_summary.json", run.summary);
   plot_profile(in.config, opts);
   if (!opts.quiet)

@@ -47,7 +47,33 @@ const Columns& require_dem_columns(const Columns& cols, const std::string& origi
   return cols;
 }
 
-Reference reference_from(const Columns& columns, const nlohmann::json& s, const std::string& origin) {
+// Consecutive bands averaged in groups to at least min_band_m: a DEM band
+// of 2 d scatters about any smooth profile by some 5 % (p_h) and 11 % (p_w)
+// of the maximum (the grains' layering against the walls aliases into
+// alternate bands), more than the fit could tell apart; 4 d bands halve it
+// (docs/calibration.md).
+calibrate::WallProfile merged(const calibrate::WallProfile& w, double min_band_m) {
+  if (w.z_m.size() < 2) return w;
+  const double spacing = (w.z_m.back() - w.z_m.front()) / double(w.z_m.size() - 1);
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(min_band_m / spacing)));
+  if (k == 1) return w;
+  calibrate::WallProfile out;
+  for (std::size_t i = 0; i + k <= w.z_m.size(); i += k) {
+    double z = 0, h = 0, v = 0;
+    for (std::size_t j = i; j < i + k; ++j) {
+      z += w.z_m[j];
+      h += w.p_h_Pa[j];
+      v += w.p_w_Pa[j];
+    }
+    out.z_m.push_back(z / double(k));
+    out.p_h_Pa.push_back(h / double(k));
+    out.p_w_Pa.push_back(v / double(k));
+  }
+  return out;
+}
+
+Reference reference_from(const Columns& columns, const nlohmann::json& s, const std::string& origin,
+                         double min_band_m) {
   Reference r;
   r.source = origin;
   const Columns& cols = require_dem_columns(columns, origin);
@@ -73,6 +99,7 @@ Reference reference_from(const Columns& columns, const nlohmann::json& s, const 
     add(r.janssen, "p_h_janssen_model_gamma_Pa", "p_w_janssen_model_gamma_Pa");
     add(r.en1991, "p_hf_en1991_Pa", "p_wf_en1991_Pa");
   }
+  for (auto* w : {&r.wall, &r.janssen, &r.en1991}) *w = merged(*w, min_band_m);
   if (!(r.packing > 0.0 && r.packing <= 0.7405))
     r.validity.reasons.push_back("the DEM bed has no bulk packing to carry (" + std::to_string(r.packing) +
                                  ")");
@@ -84,7 +111,7 @@ Reference reference_from(const Columns& columns, const nlohmann::json& s, const 
 
 // calibrate.dem_run = DIR: an earlier `silo dem` run of the same silo;
 // otherwise the DEM runs now, into --out/dem.
-Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
+Reference dem_reference(const CommonOptions& opts, const io::Config& c, double min_band_m) {
   if (io::has_key(c.raw, "calibrate.dem_run")) {
     const std::filesystem::path dir = io::read_word(c.raw, "calibrate.dem_run", "");
     const std::string origin = io::describe(c.raw, "calibrate.dem_run");
@@ -95,7 +122,7 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
       throw InputError(origin + ": dem_summary.json: " + e.what());
     }
     const std::string where = origin + " " + dir.string();
-    return reference_from(io::csv_columns(slurp(dir / "dem_layers.csv"), where), s, where);
+    return reference_from(io::csv_columns(slurp(dir / "dem_layers.csv"), where), s, where, min_band_m);
   }
   CommonOptions dem_opts = opts;
   dem_opts.command = "dem";
@@ -103,7 +130,7 @@ Reference dem_reference(const CommonOptions& opts, const io::Config& c) {
   dem_opts.resume = false;
   const io::RunResult run = run_dem_files(dem_opts, c);
   return reference_from(io::profile_columns(run.profile), run.summary,
-                        "the DEM run in " + dem_opts.out_dir.string());
+                        "the DEM run in " + dem_opts.out_dir.string(), min_band_m);
 }
 
 nlohmann::json misfit_json(const calibrate::Misfit& m) {
@@ -128,8 +155,9 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
   s += buf;
   std::snprintf(buf, sizeof buf,
                 "[ca]\nrule = random\nwall = smooth\nfriction_angle = %.4f\nwall_friction_angle = %.4f\n"
-                "packing_fraction = %.6g\n",
-                fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, ref.packing);
+                "lateral_ratio = %.4f\npacking_fraction = %.6g\n",
+                fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
+                ref.packing);
   return s + buf;
 }
 
@@ -147,13 +175,17 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
     throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
   io::ensure_output_dir(opts.out_dir);
 
-  const Reference ref = dem_reference(opts, c);
+  const double band_m = io::read_double(c.raw, "calibrate.band_height", 4.0 * c.material.grain_diameter_m);
+  if (!(band_m > 0.0 && band_m <= c.silo.height_m))
+    throw InputError(io::describe(c.raw, "calibrate.band_height") + ": must be in (0, silo.height] m");
+  const Reference ref = dem_reference(opts, c, band_m);
   nlohmann::json s =
       summary_header("calibrate", c, io::make_reference_setup(c, c.reference.packing_fraction));
   s["reference"] = {{"source", ref.source},
                     {"packing", ref.packing},
                     {"surface_height_m", ref.surface_m},
-                    {"bands", ref.wall.z_m.size()}};
+                    {"bands", ref.wall.z_m.size()},
+                    {"band_height_m", band_m}};
   io::Validity validity;
   for (const auto& why : ref.validity.reasons) validity.reasons.push_back("the DEM reference: " + why);
   if (!validity.valid()) {  // no fit on a reference that is not one
@@ -180,6 +212,7 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
 
   s["knobs"] = {{"friction_angle_deg", fit.knobs.friction_angle_deg},
                 {"wall_friction_angle_deg", fit.knobs.wall_friction_angle_deg},
+                {"lateral_ratio", fit.knobs.lateral_ratio},
                 {"packing_fraction", ref.packing},
                 {"resolution_deg", fit.step_deg}};
   s["misfit"] = {
@@ -189,8 +222,10 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
       {"rule", "RMS over the DEM's vertical-wall bands of (model - DEM), relative to the DEM's maximum"}};
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& e : fit.trace)
-    trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.misfit.combined});
-  s["trace"] = {{"columns", {"friction_angle_deg", "wall_friction_angle_deg", "misfit"}}, {"rows", trace}};
+    trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.knobs.lateral_ratio,
+                     e.misfit.combined});
+  s["trace"] = {{"columns", {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "misfit"}},
+                {"rows", trace}};
   s["ca"] = {{"rule", "random"},
              {"wall", "smooth"},
              {"runs", runs},
@@ -205,8 +240,11 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
     std::printf("calibrate: %zu evaluations in %.3g s (CA ensembles of %d runs)\n", fit.trace.size(), fit_s,
                 runs);
     if (validity.valid())
-      std::printf("calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, packing %.4f\n",
-                  fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, ref.packing);
+      std::printf(
+          "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f, packing "
+          "%.4f\n",
+          fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
+          ref.packing);
     std::printf(
         "misfit against the DEM (p_h / p_w): calibrated CA %.3f / %.3f, Janssen %.3f / %.3f, EN 1991-4 "
         "%.3f / %.3f\n",

@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <chrono>
+#include <cmath>
 
 #include "silo/common/error.hpp"
+#include "silo/io/output.hpp"
 #include "silo/io/summary.hpp"
 
 namespace silo::io {
@@ -60,7 +62,21 @@ nlohmann::json counters_json(const ca::CaCounters& c) {
           {"ring_support_sites", c.ring_supports},
           {"relaxed_sites", c.relaxed},
           {"max_relax_factor", c.max_relax_factor},
-          {"infeasible_sites", c.infeasible}};
+          {"infeasible_sites", c.infeasible},
+          {"unphysical_layers", c.unphysical_layers}};
+}
+
+// A run whose loads ran away (CaCounters::unphysical_layers) is no result.
+io::Validity ca_validity(const ca::CaCounters& c, const CaInputs& in) {
+  io::Validity v;
+  if (c.unphysical_layers > 0)
+    v.reasons.push_back(
+        std::to_string(c.unphysical_layers) +
+        " layer(s) carried a vertical load below zero or above twice the weight above: a self-stressed state "
+        "that steep contacts amplified, not a result (lattice friction " +
+        format_double(std::atan(in.setup.lattice.mu) * 180 / 3.14159265358979323846) +
+        " deg, ca.lateral_ratio = " + format_double(in.setup.params.lateral_ratio) + "; lower either)");
+  return v;
 }
 
 // The fields both CA commands' results share, from their summary.
@@ -117,6 +133,8 @@ RunResult ca_result(const CaInputs& in, const ca::CaResult& r, std::uint64_t see
   s["fit"] = ca_fit_json(fit, in, "p_h");
   s["setup_s"] = in.setup_s;
   RunResult out = result_of(in, std::move(prof), std::move(s), t, r.counters.site_updates);
+  out.validity = ca_validity(r.counters, in);
+  out.validity.add_to(out.summary);
   out.fit = fit;
   out.totals.weight_N = r.weight_N;
   out.totals.floor_N = r.floor_N;
@@ -143,6 +161,8 @@ RunResult ensemble_result(const CaInputs& in, const ca::EnsembleResult& r, const
   const reference::JanssenFit fit = ca_fit(prof, in);
   s["fit"] = ca_fit_json(fit, in, "p_h mean");
   RunResult out = result_of(in, std::move(prof), std::move(s), t, r.counters.site_updates);
+  out.validity = ca_validity(r.counters, in);
+  out.validity.add_to(out.summary);
   out.fit = fit;
   out.totals.balance_error = r.max_balance_residual;
   return out;

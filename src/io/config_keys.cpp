@@ -68,6 +68,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"calibrate.dem_run", "directory of an earlier silo dem run of this silo (default: run the DEM now)"},
       {"calibrate.runs", "runs in each CA ensemble the calibration evaluates (default 32)"},
       {"calibrate.resolution", "the fitted angles' resolution (deg, default 0.05)"},
+      {"calibrate.band_height",
+       "the DEM's bands are averaged in groups to at least this height before the fit (m, default 4 d)"},
       {"ensemble.runs", "stochastic CA runs (default 100)"},
       {"ensemble.quantiles", "\"0.05, 0.5, 0.95\" quantiles per layer"},
       {"ensemble.exact_runs",

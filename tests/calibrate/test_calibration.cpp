@@ -34,7 +34,7 @@ TEST(Misfit, IsTheRmsRelativeToTheTargetsMaximum) {
 TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
   auto bowl = [](const Knobs& k) {
     Misfit m;
-    m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0;
+    m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0 + std::abs(k.lateral_ratio - 0.42);
     m.p_w = std::abs(k.wall_friction_angle_deg - 12.6) / 50.0;
     m.combined = std::sqrt(0.5 * (m.p_h * m.p_h + m.p_w * m.p_w));
     return m;
@@ -42,6 +42,7 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
   const Calibration c = calibrate(bowl, Bounds{}, 0.01);
   EXPECT_NEAR(c.knobs.friction_angle_deg, 37.3, 0.02);
   EXPECT_NEAR(c.knobs.wall_friction_angle_deg, 12.6, 0.02);
+  EXPECT_NEAR(c.knobs.lateral_ratio, 0.42, 0.0005);
   EXPECT_FALSE(c.at_bound);
   // The same inputs, the same answer.
   const Calibration again = calibrate(bowl, Bounds{}, 0.01);
@@ -52,30 +53,34 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
 // A target made with known knobs (the ensemble of the same seeds, so the
 // misfit at those knobs is exactly zero): the calibration recovers them.
 // The misfit is flat within the ensemble's noise near its minimum, so the
-// recovered knobs may sit a little off; 1 degree is a small fraction of the
-// range over which K and p_w/p_h change (docs/calibration.md).
+// recovered knobs may sit a little off (docs/calibration.md).
 TEST(Calibrate, RecoversTheKnobsATargetWasMadeWith) {
   const geometry::SiloSection section = geometry::make_square(0.1);
   CaModel model;
   model.section = &section;
   model.lattice.grain_diameter_m = 0.006;
-  model.params.layers = 50;
+  model.params.layers = 80;
   model.params.grain_weight_N = 1150 * 9.81 * M_PI * 0.006 * 0.006 * 0.006 / 6;
   model.runs = 8;
-  const Knobs truth{38.0, 14.0};
+  const Knobs truth{32.0, 14.0, 0.3};
   const WallProfile target = run_model(model, truth);
-  ASSERT_EQ(target.z_m.size(), 50u);
+  ASSERT_EQ(target.z_m.size(), 80u);
   EXPECT_EQ(misfit(target, run_model(model, truth)).combined, 0.0);
   const Calibration c = calibrate(model, target, Bounds{}, 0.1);
-  EXPECT_NEAR(c.knobs.friction_angle_deg, truth.friction_angle_deg, 1.0);
+  // Friction and lateral ratio trade along a shallow valley of the misfit
+  // (both raise K), whose floor the eight runs' noise makes rough: they
+  // come back within 5 deg and 0.1; the wall's friction within 1 deg.
+  EXPECT_NEAR(c.knobs.friction_angle_deg, truth.friction_angle_deg, 5.0);
   EXPECT_NEAR(c.knobs.wall_friction_angle_deg, truth.wall_friction_angle_deg, 1.0);
+  EXPECT_NEAR(c.knobs.lateral_ratio, truth.lateral_ratio, 0.1);
   // Away from the exact knobs the eight runs' draws land differently: a
   // profile scatters by some 2 % between neighbouring knobs.
   EXPECT_LT(c.misfit.combined, 0.04);
   EXPECT_FALSE(c.at_bound);
-  std::printf("recovered %.3f / %.3f deg (made with %.1f / %.1f), misfit %.4f, %zu evaluations\n",
-              c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, truth.friction_angle_deg,
-              truth.wall_friction_angle_deg, c.misfit.combined, c.trace.size());
+  std::printf("recovered %.3f / %.3f deg, %.3f (made with %.1f / %.1f, %.2f), misfit %.4f, %zu evaluations\n",
+              c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, c.knobs.lateral_ratio,
+              truth.friction_angle_deg, truth.wall_friction_angle_deg, truth.lateral_ratio, c.misfit.combined,
+              c.trace.size());
 }
 
 }  // namespace

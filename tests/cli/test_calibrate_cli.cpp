@@ -3,6 +3,7 @@
 // run's files would be (calibrate.dem_run). The calibration must recover the
 // angles it was made with and write a fragment that `--config` merges.
 
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,7 @@ using silo::test::write_config;
 
 namespace {
 
-const std::string kSilo = silo::test::bead_square("0.15");
+const std::string kSilo = silo::test::bead_square("0.4");
 
 }  // namespace
 
@@ -28,7 +29,7 @@ TEST(CalibrateCli, RecoversTheAnglesOfAHandMadeReference) {
   const auto cfg = write_config("cal_silo.ini", kSilo);
   const auto made = scratch_dir("cal_made");
   const std::string knobs =
-      " --set ca.wall=smooth --set ca.friction_angle=40 --set ca.wall_friction_angle=15"
+      " --set ca.wall=smooth --set ca.friction_angle=32 --set ca.wall_friction_angle=15 --set ca.lateral_ratio=0.3"
       " --set ca.packing_fraction=0.58 --set ensemble.runs=8 --seed 1";
   const auto e =
       run_silo("ensemble --quiet --config " + cfg.string() + " --out " + made.string() + knobs, "cal_e");
@@ -52,8 +53,14 @@ TEST(CalibrateCli, RecoversTheAnglesOfAHandMadeReference) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp_file(out / "calibration.json"));
   EXPECT_TRUE(j["valid"].get<bool>());
-  EXPECT_NEAR(j["knobs"]["friction_angle_deg"].get<double>(), 40.0, 1.0) << j["knobs"].dump();
+  // Friction and lateral ratio both raise K = p_h/p_v, so along their
+  // valley the 8-run ensembles' noise (some 2 %) moves the pair: measured,
+  // 28.3 deg and 0.325 come back; the wall's friction, which alone sets
+  // p_w/p_h, comes back to 15.0 deg.
+  std::printf("recovered %s (made with 32 / 15 deg, 0.3)\n", j["knobs"].dump().c_str());
+  EXPECT_NEAR(j["knobs"]["friction_angle_deg"].get<double>(), 32.0, 5.0) << j["knobs"].dump();
   EXPECT_NEAR(j["knobs"]["wall_friction_angle_deg"].get<double>(), 15.0, 1.0) << j["knobs"].dump();
+  EXPECT_NEAR(j["knobs"]["lateral_ratio"].get<double>(), 0.3, 0.1) << j["knobs"].dump();
   EXPECT_EQ(j["knobs"]["packing_fraction"].get<double>(), 0.58);
   EXPECT_LT(j["misfit"]["calibrated_ca"]["combined"].get<double>(), 0.04);
   EXPECT_NE(r.out.find("calibrated CA: friction_angle"), std::string::npos) << r.out;

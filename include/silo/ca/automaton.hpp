@@ -60,6 +60,9 @@ struct CaCounters {
   std::int64_t relaxed = 0;             // no split within the friction limits: limits scaled (split_relaxed)
   double max_relax_factor = 0.0;        // the largest scale used
   std::int64_t infeasible = 0;          // not even relaxed: frictionless split with tension used
+  // Layers whose vertical load left [0, 2 x the weight above]: self-stress
+  // that steep contacts amplified (automaton.cpp, Sweep::finish): no result.
+  std::int64_t unphysical_layers = 0;
 };
 
 struct CaResult {

@@ -31,6 +31,7 @@ namespace silo::calibrate {
 // Wall loads against depth below the equivalent surface (m, Pa).
 struct WallProfile {
   std::vector<double> z_m, p_h_Pa, p_w_Pa;
+  bool physical = true;  // false: the model's loads ran away (CaCounters::unphysical_layers); no fit
 };
 
 struct Misfit {
@@ -42,6 +43,7 @@ Misfit misfit(const WallProfile& target, const WallProfile& model);
 struct Knobs {
   double friction_angle_deg = 0.0;
   double wall_friction_angle_deg = 0.0;
+  double lateral_ratio = 0.0;  // ca.lateral_ratio: the in-layer contacts' sigma_h / sigma_v
 };
 
 // The search box; the smooth wall also needs wall <= friction (a wall
@@ -49,6 +51,9 @@ struct Knobs {
 struct Bounds {
   double friction_lo_deg = 2.0, friction_hi_deg = 54.5;  // below 54.74 (io/ca_config.cpp)
   double wall_lo_deg = 0.0, wall_hi_deg = 60.0;
+  // 0 (no in-layer stress, the seed's automaton) is a physical bound, not
+  // an edge of the search: an optimum there is determined.
+  double lateral_lo = 0.0, lateral_hi = 1.2;
 };
 
 // The automaton to calibrate: section, lattice options (wall = smooth is
@@ -80,9 +85,11 @@ struct Calibration {
   double step_deg = 0.0;          // the compass step at the end (the knobs' resolution)
 };
 
-// Grid of 12 x 10 points over the box, then a compass search from the best
-// point with steps halved down to `resolution_deg`. Deterministic: the same
-// inputs give the same knobs.
+// Grid of 8 x 9 x 4 points over the box (friction, wall friction, lateral
+// ratio), then a compass search from each of the three best grid points
+// with steps halved down to `resolution_deg` (the lateral ratio steps 1/50
+// of the degrees'); the best end wins. Deterministic: the same inputs give
+// the same knobs.
 Calibration calibrate(const CaModel& model, const WallProfile& target, const Bounds& bounds = {},
                       double resolution_deg = 0.05);
 
