@@ -5,6 +5,8 @@
 # prints the RMS misfit of p_h and p_w over the DEM's vertical-wall bands,
 # relative to the DEM's maximum (docs/calibration.md), for the calibrated CA,
 # Janssen (mean values, the DEM's packing) and EN 1991-4's filling loads.
+# The DEM's bands are averaged in consecutive groups to at least 4 grain
+# diameters first, as silo calibrate does (calibrate.band_height).
 # usage: tools/calibration_check.sh SILO.ini CALIBRATION.ini DEM_RUN_DIR [runs]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,7 +24,8 @@ PY
 )
 "$silo" ensemble --quiet --config "$config" --config "$calibration" --set ca.layers="$layers" \
   --set ensemble.runs="$runs" --out "$tmp/ca"
-/usr/bin/python3 - "$dem" "$tmp/ca/ensemble_layers.csv" <<'PY'
+d=$(/usr/bin/python3 -c 'import re,sys; print(re.search(r"^grain_diameter\s*=\s*(\S+)", open(sys.argv[1]).read(), re.M).group(1))' "$config")
+/usr/bin/python3 - "$dem" "$tmp/ca/ensemble_layers.csv" "$d" <<'PY'
 import bisect, csv, json, math, sys
 def rows(path):
     return list(csv.DictReader(l for l in open(path) if not l.startswith("#")))
@@ -36,6 +39,11 @@ def at(col, z):
     t = (z - z_ca[j - 1]) / (z_ca[j] - z_ca[j - 1])
     return float(ca[j - 1][col]) + t * (float(ca[j][col]) - float(ca[j - 1][col]))
 bands = [r for r in dem if 0 < float(r["z_m"]) <= z_ca[-1]]
+# consecutive bands averaged to >= 4 d (silo calibrate's calibrate.band_height)
+spacing = (float(bands[-1]["z_m"]) - float(bands[0]["z_m"])) / max(1, len(bands) - 1)
+k = max(1, round(4 * float(sys.argv[3]) / spacing))
+bands = [{c: sum(float(r[c]) for r in bands[i:i + k]) / k for c in bands[i]}
+         for i in range(0, len(bands) - k + 1, k)]
 def misfit(model):
     out = []
     for q in ("p_h", "p_w"):

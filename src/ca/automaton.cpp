@@ -12,7 +12,6 @@ namespace detail {
 CaLayerResult Sweep::layer(int k) {
   const Phase& ph = lat_.phase(k % 3);
   if (opt_.observer) opt_.observer(k, ph, LayerLoads{cur_.data(), stride_});
-  if (par_.lateral_ratio > 0.0) lateral(k, ph);
   LayerSums sums;
   next_cells_ = lat_.phase((k + 1) % 3).cells;
   next_zeroed_ = 0;
@@ -31,6 +30,7 @@ CaLayerResult Sweep::layer(int k) {
   zero_next_through(next_cells_ - 1);  // the cells the sites below take from alone
   sweep_six(k, ph, sums);
   sweep_boundary(k, ph, sums);
+  if (par_.lateral_ratio > 0.0) lateral(ph, sums);
   std::swap(cur_, nxt_);
   counters_.site_updates += sums.sites;
   CaLayerResult out;
@@ -48,31 +48,17 @@ CaLayerResult Sweep::layer(int k) {
 // p_v, p_v the layer's mean vertical load (its weight included): each
 // contact pushes its two grains apart with c = lambda V h / (1.5 d), V the
 // mean vertical load of a grain (Love-Weber over a cell: sigma_h = 1.5 c d /
-// (A_cell h)). Inside, a grain pushed evenly from all six sides keeps its
-// load; a grain that misses neighbours (beside the wall) is pushed from the
-// inside only and leans its load toward the wall, and its split hands that
-// to the wall with the friction it can carry. The pushes cancel in the
-// layer's sum (equilibrium exact), none pulls (c >= 0). The layer's mean,
-// not each grain's own load, sets c: a load the split amplified locally
-// does not push harder and feed itself.
-void Sweep::lateral(int k, const Phase& ph) {
-  const int p = k % 3;
-  double* x = cur_.data();
-  double* y = x + stride_;
-  const double* z = x + 2 * stride_;
-  double vertical = 0.0;
-  std::int64_t present = 0;
-  for (std::int32_t i = 0; i < ph.cells; ++i)
-    if (ph.material[i]) {
-      vertical += weight_of(k, p, i) - z[i];
-      ++present;
-    }
-  if (present == 0 || !(vertical > 0.0)) return;
-  const double c = par_.lateral_ratio * (vertical / double(present)) * lat_.h() / (1.5 * lat_.d());
-  for (const OpenSide& o : ph.open_sides) {
-    x[o.cell] += c * o.toward_missing.x();
-    y[o.cell] += c * o.toward_missing.y();
-  }
+// (A_cell h)). A grain inside is pushed evenly from all six sides; a grain
+// beside the wall is pushed toward it from the inside and back by the wall.
+// So no grain's load changes (the splits, their friction limits and the
+// vertical balance are untouched) and the field closes on the walls: each
+// takes c per missing neighbour, along its normal (OpenSide::wall_push).
+// Over a closed section the pushes sum to zero horizontally. The layer's
+// mean, not each grain's own load, sets c, as a lateral stress of the bed.
+void Sweep::lateral(const Phase& ph, LayerSums& sums) const {
+  if (sums.sites == 0 || !(sums.vertical > 0.0)) return;
+  const double c = par_.lateral_ratio * (sums.vertical / double(sums.sites)) * lat_.h() / (1.5 * lat_.d());
+  sums.wall_normal += c * ph.wall_push_total;
 }
 
 void Sweep::sweep_runs(int k, const Phase& ph, LayerSums& sums) {
@@ -123,12 +109,28 @@ void Sweep::sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
   const int p = k % 3;
   const double* cur = cur_.data();
   if (par_.rule == Rule::random) sweep_boundary_blocks(k, ph, sums);
+  // The wall friction mobilised at this layer's depth (CaParams::
+  // wall_mobilisation_m): the smooth-wall contacts' limits scaled.
+  const double mobilised =
+      par_.wall_mobilisation_m > 0.0 ? std::min(1.0, (k + 0.5) * lat_.h() / par_.wall_mobilisation_m) : 1.0;
+  ContactSet scaled;
   for (const std::int32_t index : own_split_boundary_[p]) {
     const BoundarySite& b = ph.boundary[index];
     Vec3 F;
     if (!take_load(k, p, b.cell, cur, sums, F)) continue;
     SiteRing ring{p, b.cell, {}};
-    const SplitResult s = split(F, b.contacts, &ring);
+    const ContactSet* contacts = &b.contacts;
+    if (mobilised < 1.0) {
+      scaled = b.contacts;
+      for (int j = 0; j < scaled.count; ++j)
+        if (scaled.is_smooth_wall(j)) {
+          scaled.mu[j] *= mobilised;
+          scaled.tau_lo[j] *= mobilised;
+          scaled.tau_hi[j] *= mobilised;
+        }
+      contacts = &scaled;
+    }
+    const SplitResult s = split(F, *contacts, &ring);
     add_ring(ring, s, b.contacts.count);
     for (int j = 0; j < b.contacts.count; ++j) deliver(b, j, s.f[j], sums);
   }

@@ -190,13 +190,13 @@ Lattice::Lattice(const geometry::SiloSection& section, const LatticeOptions& opt
     }
   }
   if (opt.in_layer_contacts)
-    for (int p = 0; p < 3; ++p) build_in_layer(p);
+    for (int p = 0; p < 3; ++p) build_in_layer(p, section);
   if (material_sites(0) == 0)
     throw InputError("material.grain_diameter = " + std::to_string(d_) +
                      " m: no lattice site fits wholly inside the section");
 }
 
-void Lattice::build_in_layer(int p) {
+void Lattice::build_in_layer(int p, const geometry::SiloSection& s) {
   // The six in-layer neighbours: +-a1, +-a2, +-(a2 - a1).
   constexpr std::int32_t ni[6] = {1, -1, 0, 0, -1, 1}, nj[6] = {0, 0, 1, -1, 1, -1};
   Phase& ph = phase_[p];
@@ -208,11 +208,15 @@ void Lattice::build_in_layer(int p) {
       const std::int32_t cell = rw.offset[row] + k;
       if (!ph.material[cell]) continue;
       const std::int32_t i = rw.lo[row] + k;
-      Vec2 sum(0, 0);
-      for (int m = 0; m < 6; ++m)
-        if (cell_of(p, i + ni[m], j + nj[m]) < 0)
-          sum += Vec2(ni[m] + 0.5 * nj[m], 0.5 * sqrt3 * nj[m]);  // unit: i a1 + j a2 over d
-      if (sum.squaredNorm() > 1e-20) ph.open_sides.push_back({cell, sum});
+      double push = 0.0;
+      for (int m = 0; m < 6; ++m) {
+        if (cell_of(p, i + ni[m], j + nj[m]) >= 0) continue;
+        const Vec2 n(ni[m] + 0.5 * nj[m], 0.5 * sqrt3 * nj[m]);  // unit: (i a1 + j a2) / d
+        const Vec2 nw = s.edges()[s.nearest_wall(ph.position[cell] + d_ * n).edge].outward_normal;
+        push += std::max(0.0, n.dot(nw));
+      }
+      if (push > 0.0) ph.open_sides.push_back({cell, push});
+      ph.wall_push_total += push;
     }
   }
 }

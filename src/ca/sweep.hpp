@@ -117,9 +117,9 @@ class Sweep {
   // constant offsets.
   void sweep_runs(int k, const Phase& ph, LayerSums& sums);
 
-  // ca.lateral_ratio: the layer's in-layer contacts push their grains apart
-  // before any split (automaton.cpp).
-  void lateral(int k, const Phase& ph);
+  // ca.lateral_ratio: the layer's in-layer contacts' push on the walls
+  // (automaton.cpp).
+  void lateral(const Phase& ph, LayerSums& sums) const;
 
   // Interior sites, `normal`: per run, the frictionless shares of every site
   // (one vectorised loop, TripodKernel::frictionless_run), then the forces

@@ -1,6 +1,7 @@
 #include "silo/calibrate/calibration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "silo/ca/ensemble.hpp"
@@ -19,20 +20,48 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& v, d
   return v[j - 1] + t * (v[j] - v[j - 1]);
 }
 
-// A lateral-ratio step per degree step: the two scales of the compass.
-constexpr double kLateralPerDeg = 1.0 / 50.0;
+// The four knobs as a point, each axis with its box, its grid and its
+// compass step per degree of the angles' step.
+constexpr int kKnobs = 4;
+using Point = std::array<double, kKnobs>;
 
-bool inside(const Knobs& k, const Bounds& b) {
-  return k.friction_angle_deg >= b.friction_lo_deg && k.friction_angle_deg <= b.friction_hi_deg &&
-         k.wall_friction_angle_deg >= b.wall_lo_deg && k.wall_friction_angle_deg <= b.wall_hi_deg &&
-         k.wall_friction_angle_deg <= k.friction_angle_deg && k.lateral_ratio >= b.lateral_lo - 1e-12 &&
-         k.lateral_ratio <= b.lateral_hi + 1e-12;
+Point point_of(const Knobs& k) {
+  return {k.friction_angle_deg, k.wall_friction_angle_deg, k.lateral_ratio, k.wall_mobilisation_R};
+}
+Knobs knobs_of(const Point& x) { return Knobs{x[0], x[1], x[2], x[3]}; }
+
+struct Axis {
+  double lo, hi;
+  int grid;          // grid points over [lo, hi]
+  double per_deg;    // compass step per degree
+  bool edge_at_low;  // an optimum at lo is an edge of the search (not a physical bound)
+};
+
+std::array<Axis, kKnobs> axes_of(const Bounds& b) {
+  // An axis pinned by its bounds (lo = hi) is one grid point, and no edge.
+  auto grid = [](double lo, double hi, int n) { return hi > lo ? n : 1; };
+  return {Axis{b.friction_lo_deg, b.friction_hi_deg, grid(b.friction_lo_deg, b.friction_hi_deg, 6), 1.0,
+               b.friction_hi_deg > b.friction_lo_deg},
+          Axis{b.wall_lo_deg, b.wall_hi_deg, grid(b.wall_lo_deg, b.wall_hi_deg, 7), 1.0,
+               b.wall_hi_deg > b.wall_lo_deg},
+          Axis{b.lateral_lo, b.lateral_hi, grid(b.lateral_lo, b.lateral_hi, 3), 1.0 / 50.0, false},
+          Axis{b.mobilisation_lo_R, b.mobilisation_hi_R, grid(b.mobilisation_lo_R, b.mobilisation_hi_R, 3),
+               1.0 / 5.0, false}};
 }
 
-bool on_edge(const Knobs& k, const Bounds& b, double tol) {
-  return k.friction_angle_deg - b.friction_lo_deg < tol || b.friction_hi_deg - k.friction_angle_deg < tol ||
-         k.wall_friction_angle_deg - b.wall_lo_deg < tol || b.wall_hi_deg - k.wall_friction_angle_deg < tol ||
-         b.lateral_hi - k.lateral_ratio < tol * kLateralPerDeg;
+bool inside(const Point& x, const std::array<Axis, kKnobs>& ax) {
+  for (int i = 0; i < kKnobs; ++i)
+    if (!(x[i] >= ax[i].lo - 1e-12 && x[i] <= ax[i].hi + 1e-12)) return false;
+  return x[1] <= x[0];  // a smooth wall no rougher than the solid
+}
+
+bool on_edge(const Point& x, const std::array<Axis, kKnobs>& ax, double tol_deg) {
+  for (int i = 0; i < kKnobs; ++i) {
+    const double tol = tol_deg * ax[i].per_deg;
+    if (ax[i].grid == 1) continue;
+    if (ax[i].hi - x[i] < tol || (ax[i].edge_at_low && x[i] - ax[i].lo < tol)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -74,6 +103,7 @@ WallProfile run_model(const CaModel& model, const Knobs& knobs) {
   ca::CaParams p = model.params;
   p.rule = ca::Rule::random;
   p.lateral_ratio = knobs.lateral_ratio;
+  p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
   ca::EnsembleOptions eo;
   eo.runs = model.runs;
   eo.seed0 = model.seed0;
@@ -101,25 +131,31 @@ Calibration calibrate(const CaModel& model, const WallProfile& target, const Bou
 Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const Bounds& b,
                       double resolution_deg) {
   Calibration c;
-  auto eval = [&](const Knobs& k) {
-    const Misfit m = evaluate(k);
-    c.trace.push_back({k, m});
+  const auto ax = axes_of(b);
+  auto eval = [&](const Point& x) {
+    const Misfit m = evaluate(knobs_of(x));
+    c.trace.push_back({knobs_of(x), m});
     if (c.trace.size() == 1 || m.combined < c.misfit.combined) {
-      c.knobs = k;
+      c.knobs = knobs_of(x);
       c.misfit = m;
     }
     return m.combined;
   };
-  constexpr int n_friction = 8, n_wall = 9, n_lateral = 4;
-  auto at = [](double lo, double hi, int i, int n) { return lo + (hi - lo) * i / (n - 1); };
-  for (int l = 0; l < n_lateral; ++l)
-    for (int i = 0; i < n_friction; ++i)
-      for (int j = 0; j < n_wall; ++j) {
-        const Knobs k{at(b.friction_lo_deg, b.friction_hi_deg, i, n_friction),
-                      at(b.wall_lo_deg, b.wall_hi_deg, j, n_wall),
-                      at(b.lateral_lo, b.lateral_hi, l, n_lateral)};
-        if (inside(k, b)) eval(k);
-      }
+  // The grid, every axis at once (odometer order, the last knob fastest).
+  std::array<int, kKnobs> i{};
+  for (bool more = true; more;) {
+    Point x;
+    for (int a = 0; a < kKnobs; ++a)
+      x[a] = ax[a].grid == 1 ? ax[a].lo : ax[a].lo + (ax[a].hi - ax[a].lo) * i[a] / (ax[a].grid - 1);
+    if (inside(x, ax)) eval(x);
+    more = false;
+    for (int a = kKnobs - 1; a >= 0 && !more; --a) {
+      if (++i[a] < ax[a].grid)
+        more = true;
+      else
+        i[a] = 0;
+    }
+  }
   // Friction and lateral ratio both raise K, so the misfit has a long
   // shallow valley whose floor the ensemble's noise makes rough: a compass
   // from the best grid point alone can stop in a dent of it. It starts
@@ -130,34 +166,36 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
     return x.misfit.combined < y.misfit.combined;
   });
   starts.resize(std::min(starts.size(), kStarts));
-  const double step0 = 0.5 * std::max((b.friction_hi_deg - b.friction_lo_deg) / (n_friction - 1),
-                                      (b.wall_hi_deg - b.wall_lo_deg) / (n_wall - 1));
-  constexpr double kAxes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  // The compass's first step: half the angles' grid spacing, or, with both
+  // angles pinned, half the other axes' (in degrees of their per_deg).
+  double step0 = 0.0;
+  for (int pass = 0; pass < 2 && step0 == 0.0; ++pass)
+    for (int a = pass == 0 ? 0 : 2; a < (pass == 0 ? 2 : kKnobs); ++a)
+      if (ax[a].grid > 1)
+        step0 = std::max(step0, 0.5 * (ax[a].hi - ax[a].lo) / (ax[a].grid - 1) / ax[a].per_deg);
   double step = step0;
   for (const Evaluation& start : starts) {
-    Knobs here = start.knobs;
+    Point here = point_of(start.knobs);
     double best = start.misfit.combined;
     step = step0;
     while (step >= resolution_deg) {
-      const Knobs from = here;
-      for (const auto& a : kAxes) {
-        const Knobs k{from.friction_angle_deg + a[0] * step, from.wall_friction_angle_deg + a[1] * step,
-                      from.lateral_ratio + a[2] * step * kLateralPerDeg};
-        if (!inside(k, b)) continue;
-        const double m = eval(k);
-        if (m < best) {
-          best = m;
-          here = k;
+      const Point from = here;
+      for (int a = 0; a < kKnobs; ++a)
+        for (const double sign : {1.0, -1.0}) {
+          Point x = from;
+          x[a] += sign * step * ax[a].per_deg;
+          if (!inside(x, ax)) continue;
+          const double m = eval(x);
+          if (m < best) {
+            best = m;
+            here = x;
+          }
         }
-      }
-      if (!(here.friction_angle_deg != from.friction_angle_deg ||
-            here.wall_friction_angle_deg != from.wall_friction_angle_deg ||
-            here.lateral_ratio != from.lateral_ratio))
-        step *= 0.5;
+      if (here == from) step *= 0.5;
     }
   }
   c.step_deg = step * 2.0;
-  c.at_bound = on_edge(c.knobs, b, 2.0 * c.step_deg);
+  c.at_bound = on_edge(point_of(c.knobs), ax, 2.0 * c.step_deg);
   return c;
 }
 

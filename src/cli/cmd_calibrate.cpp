@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "cli.hpp"
 #include "model_run.hpp"
@@ -155,9 +156,9 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
   s += buf;
   std::snprintf(buf, sizeof buf,
                 "[ca]\nrule = random\nwall = smooth\nfriction_angle = %.4f\nwall_friction_angle = %.4f\n"
-                "lateral_ratio = %.4f\npacking_fraction = %.6g\n",
+                "lateral_ratio = %.4f\nwall_mobilisation = %.4f\npacking_fraction = %.6g\n",
                 fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
-                ref.packing);
+                fit.knobs.wall_mobilisation_R, ref.packing);
   return s + buf;
 }
 
@@ -170,7 +171,7 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   const int runs = io::read_int(c.raw, "calibrate.runs", 32);
   if (runs < 2 || runs > 100000)
     throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
-  const double resolution = io::read_double(c.raw, "calibrate.resolution", 0.05);
+  const double resolution = io::read_double(c.raw, "calibrate.resolution", 0.2);
   if (!(resolution >= 1e-3 && resolution <= 5.0))
     throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
   io::ensure_output_dir(opts.out_dir);
@@ -204,7 +205,7 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   model.params.grain_weight_N *= ref.packing / io::lattice_packing(probe);
   model.runs = runs;
   model.seed0 = opts.seed.value_or(1);
-  model.threads = opts.threads.value_or(1);
+  model.threads = opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const auto t_fit = Clock::now();
   const calibrate::Calibration fit = calibrate::calibrate(model, ref.wall, calibrate::Bounds{}, resolution);
   const double fit_s = seconds_since(t_fit);
@@ -213,6 +214,7 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   s["knobs"] = {{"friction_angle_deg", fit.knobs.friction_angle_deg},
                 {"wall_friction_angle_deg", fit.knobs.wall_friction_angle_deg},
                 {"lateral_ratio", fit.knobs.lateral_ratio},
+                {"wall_mobilisation_R", fit.knobs.wall_mobilisation_R},
                 {"packing_fraction", ref.packing},
                 {"resolution_deg", fit.step_deg}};
   s["misfit"] = {
@@ -223,9 +225,11 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& e : fit.trace)
     trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.knobs.lateral_ratio,
-                     e.misfit.combined});
-  s["trace"] = {{"columns", {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "misfit"}},
-                {"rows", trace}};
+                     e.knobs.wall_mobilisation_R, e.misfit.combined});
+  s["trace"] = {
+      {"columns",
+       {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "wall_mobilisation_R", "misfit"}},
+      {"rows", trace}};
   s["ca"] = {{"rule", "random"},
              {"wall", "smooth"},
              {"runs", runs},
@@ -241,10 +245,10 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
                 runs);
     if (validity.valid())
       std::printf(
-          "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f, packing "
-          "%.4f\n",
+          "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f, "
+          "wall_mobilisation %.2f A/U, packing %.4f\n",
           fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
-          ref.packing);
+          fit.knobs.wall_mobilisation_R, ref.packing);
     std::printf(
         "misfit against the DEM (p_h / p_w): calibrated CA %.3f / %.3f, Janssen %.3f / %.3f, EN 1991-4 "
         "%.3f / %.3f\n",

@@ -1,5 +1,6 @@
 #include "silo/dem/insertion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -56,6 +57,8 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
                        ": the inlet centre must lie inside the section, a grain radius off the walls");
     area = std::min(area, pi * inlet_r_m_ * inlet_r_m_);
   }
+  area_m2_ = area;
+  grain_kg_ = rho_kg_m3 * v_grain;
   z_top_m_ = p.insert_height_m.value_or(height_m - r_m_);
   if (z_top_m_ < 3 * d_m || z_top_m_ > height_m + 10 * d_m)
     throw InputError("dem.insert_height = " + num(z_top_m_) + " m: must be in [3 d, silo.height + 10 d] = [" +
@@ -82,6 +85,12 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
       break;
     }
   }
+}
+
+double Inserter::impact_pressure_Pa(double surface_z_m) const {
+  const double drop_m = std::max(0.0, z_top_m_ - 0.5 * slab_m_ - surface_z_m);
+  const double v_m_s = std::sqrt(v0_ * v0_ + 2.0 * gravity_m_s2 * drop_m);
+  return rate_ * grain_kg_ / area_m2_ * v_m_s;
 }
 
 InsertState Inserter::start(std::uint64_t seed) const {

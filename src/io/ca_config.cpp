@@ -83,6 +83,13 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
   if (s.params.lateral_ratio > 0.0 && s.params.rule == ca::Rule::qmodel)
     throw InputError(describe(raw, "ca.lateral_ratio") + ": the scalar q-model carries vertical loads only");
   s.lattice.in_layer_contacts = s.params.lateral_ratio > 0.0;
+  const double mobilisation_R = read_double(raw, "ca.wall_mobilisation", 0.0);
+  if (!(mobilisation_R >= 0.0 && mobilisation_R <= 100.0))
+    throw InputError(describe(raw, "ca.wall_mobilisation") + ": must be in [0, 100] (depths in A/U)");
+  if (mobilisation_R > 0.0 && s.lattice.wall != ca::WallMode::smooth)
+    throw InputError(describe(raw, "ca.wall_mobilisation") +
+                     ": only for ca.wall = smooth (a wall of grains takes the grains' friction)");
+  s.params.wall_mobilisation_m = mobilisation_R * c.silo.section.hydraulic_radius_m();
   const double h = c.material.grain_diameter_m * std::sqrt(2.0 / 3.0);
   const double fill_layers = std::floor(c.silo.height_m / h * (1 + 1e-12));
   if (fill_layers > 1e8) throw InputError(describe(raw, "silo.height") + ": more than 1e8 grain layers");

@@ -56,6 +56,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"ca.lateral_ratio",
        "horizontal / vertical stress of the lattice's in-layer contacts, which push grains apart (default 0: "
        "none)"},
+      {"ca.wall_mobilisation",
+       "smooth wall: the depth, in A/U, over which its friction limit grows from 0 to tan(phi_w) (default 0: "
+       "full)"},
       {"ca.random_tries", "draws of the random rule before it shrinks toward a feasible split (default 16)"},
       {"compare.dem_grains",
        "grains of the DEM's silo: a larger silo runs geometrically similar (default 20000)"},
@@ -67,7 +70,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"compare.ensemble_runs", "runs of the comparison's ensemble (default 32)"},
       {"calibrate.dem_run", "directory of an earlier silo dem run of this silo (default: run the DEM now)"},
       {"calibrate.runs", "runs in each CA ensemble the calibration evaluates (default 32)"},
-      {"calibrate.resolution", "the fitted angles' resolution (deg, default 0.05)"},
+      {"calibrate.resolution",
+       "the fitted angles' resolution (deg, default 0.2: the 32-run misfit is rough at ~1 deg)"},
       {"calibrate.band_height",
        "the DEM's bands are averaged in groups to at least this height before the fit (m, default 4 d)"},
       {"ensemble.runs", "stochastic CA runs (default 100)"},

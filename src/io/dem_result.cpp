@@ -91,15 +91,27 @@ nlohmann::json repose_json(const dem::Engine& engine, const dem::Inserter& in, c
            "distance from the fill axis, least squares from 1.5 d to the toe or 2 d off the wall"}};
 }
 
-nlohmann::json insertion_json(const dem::DemParams& p, const dem::Inserter* in, const dem::InsertState& s) {
+// The fill's impact pressure against the settled bed's gamma A/U: a fast
+// rain lands on the growing bed with a dynamic surcharge, and the bed keeps
+// its imprint (measured on configs/compare_square.ini: 3.6 gamma A/U at
+// 20,000 grains/s, wall share 0.33; 0.9 at 10,000, 0.44; docs/dem.md).
+nlohmann::json insertion_json(const dem::DemParams& p, const dem::Inserter* in, const dem::InsertState& s,
+                              double surface_z_m, double gamma_R_Pa) {
   nlohmann::json j = {{"mode", p.insert}};
-  if (in)
+  if (in) {
+    const double q_Pa = in->impact_pressure_Pa(surface_z_m);
     j.update({{"rate_grains_s", in->rate_grains_s()},
               {"inserted", s.inserted},
               {"deferred", s.deferred},
               {"last_batch_s", s.last_insert_s},
               {"batch_steps", in->batch_steps()},
-              {"slab_m", in->slab_m()}});
+              {"slab_m", in->slab_m()},
+              {"impact_pressure_Pa", q_Pa},
+              {"impact_over_gamma_R", gamma_R_Pa > 0 ? nlohmann::json(q_Pa / gamma_R_Pa) : nlohmann::json()},
+              {"impact_rule",
+               "mass flux over the insertion region x the speed of a grain falling from the slab's middle to "
+               "the settled surface; gamma = rho_s g phi_bulk, R = A/U"}});
+  }
   return j;
 }
 
@@ -196,7 +208,9 @@ RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEn
               {"frames", log.vtk_frames},
               {"collection", log.vtk_frames ? "dem_grains.pvd" : ""}};
   s["seed"] = log.seed;
-  s["insertion"] = insertion_json(p, inserter, r.insert);
+  s["insertion"] = insertion_json(
+      p, inserter, r.insert, r.layout.surface_z_m,
+      c.material.density_kg_m3 * gravity_m_s2 * r.layout.packing_bulk * c.silo.section.hydraulic_radius_m());
   if (inserter && inserter->point()) s["repose"] = repose_json(engine, *inserter, c);
   if (p.discharge_at_s)
     s["discharge"] = discharge_json(r, c, c.material.density_kg_m3 * r.layout.packing_bulk,

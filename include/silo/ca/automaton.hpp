@@ -34,6 +34,11 @@ struct CaParams {
   // the vertical (automaton.cpp, Sweep::lateral); 0 leaves them out, as
   // the seed's automaton does. Needs LatticeOptions::in_layer_contacts.
   double lateral_ratio = 0.0;
+  // ca.wall_mobilisation (x A/U): the smooth wall's friction limit grows
+  // linearly from 0 at the surface to tan(phi_w) at this depth (m), as the
+  // settlement that mobilises it grows with the load above; 0: the full
+  // limit at every depth (automaton.cpp, Sweep::sweep_boundary).
+  double wall_mobilisation_m = 0.0;
 };
 
 struct CaLayerResult {

@@ -82,9 +82,14 @@ struct Ring {
   std::array<std::int32_t, 3> target{};
 };
 
+// A site that misses in-layer neighbours: the in-layer contacts inside push
+// it toward the wall there, and the wall pushes back; wall_push is the sum,
+// over the missing neighbours m, of max(0, n_m . n_wall(m)), n_m the unit
+// plan vector toward m and n_wall(m) the outward normal of the edge nearest
+// to m: the wall's normal force per unit in-layer contact force.
 struct OpenSide {
   std::int32_t cell = 0;
-  Vec2 toward_missing{0, 0};
+  double wall_push = 0.0;
 };
 
 struct Phase {
@@ -95,9 +100,9 @@ struct Phase {
   std::vector<BoundarySite> boundary;
   std::vector<SixSite> six;  // supports = 6 only (then `runs` is empty)
   // With LatticeOptions::in_layer_contacts: the material cells that miss
-  // some of their six in-layer neighbours (beside a wall or a hole), each
-  // with the sum of the unit plan vectors toward the missing ones.
+  // some of their six in-layer neighbours (beside a wall or a hole).
   std::vector<OpenSide> open_sides;
+  double wall_push_total = 0.0;  // the sum of their wall_push
   bool has_in_layer = false;
 };
 
@@ -131,7 +136,7 @@ class Lattice {
  private:
   void build_phase(int p, const geometry::SiloSection& s, const LatticeOptions& opt);
   void build_periodic(const geometry::SiloSection& s);
-  void build_in_layer(int p);
+  void build_in_layer(int p, const geometry::SiloSection& s);
 
   double d_, h_;
   Vec2 origin_;

@@ -43,7 +43,8 @@ Misfit misfit(const WallProfile& target, const WallProfile& model);
 struct Knobs {
   double friction_angle_deg = 0.0;
   double wall_friction_angle_deg = 0.0;
-  double lateral_ratio = 0.0;  // ca.lateral_ratio: the in-layer contacts' sigma_h / sigma_v
+  double lateral_ratio = 0.0;        // ca.lateral_ratio: the in-layer contacts' sigma_h / sigma_v
+  double wall_mobilisation_R = 0.0;  // ca.wall_mobilisation: depth of full wall friction, in A/U
 };
 
 // The search box; the smooth wall also needs wall <= friction (a wall
@@ -54,6 +55,7 @@ struct Bounds {
   // 0 (no in-layer stress, the seed's automaton) is a physical bound, not
   // an edge of the search: an optimum there is determined.
   double lateral_lo = 0.0, lateral_hi = 1.2;
+  double mobilisation_lo_R = 0.0, mobilisation_hi_R = 12.0;  // likewise: 0 is the full friction everywhere
 };
 
 // The automaton to calibrate: section, lattice options (wall = smooth is
@@ -85,11 +87,11 @@ struct Calibration {
   double step_deg = 0.0;          // the compass step at the end (the knobs' resolution)
 };
 
-// Grid of 8 x 9 x 4 points over the box (friction, wall friction, lateral
-// ratio), then a compass search from each of the three best grid points
-// with steps halved down to `resolution_deg` (the lateral ratio steps 1/50
-// of the degrees'); the best end wins. Deterministic: the same inputs give
-// the same knobs.
+// Grid of 6 x 7 x 3 x 3 points over the box (friction, wall friction,
+// lateral ratio, wall mobilisation), then a compass search from each of the
+// three best grid points with steps halved down to `resolution_deg` (the
+// lateral ratio steps 1/50 of the degrees', the mobilisation depth 1/5);
+// the best end wins. Deterministic: the same inputs give the same knobs.
 Calibration calibrate(const CaModel& model, const WallProfile& target, const Bounds& bounds = {},
                       double resolution_deg = 0.05);
 

@@ -55,6 +55,11 @@ class Inserter {
   double rate_grains_s() const { return rate_; }
   std::uint64_t batch_steps() const { return batch_steps_; }
   double slab_m() const { return slab_m_; }
+  // The pressure with which the stream lands on a surface at height
+  // surface_z_m: the mass flux over the insertion region times the speed of
+  // a grain falling from the slab's middle. Beside the bed's own gamma A/U
+  // it says whether the fill was quasi-static (docs/dem.md).
+  double impact_pressure_Pa(double surface_z_m) const;
   Vec2 centre() const { return centre_; }
   bool point() const { return point_; }
 
@@ -67,7 +72,8 @@ class Inserter {
   Vec2 centre_{0, 0};
   double inlet_r_m_ = 0.0;
   double r_m_ = 0.0, rho_ = 0.0;
-  double rate_ = 0.0;  // grains/s
+  double rate_ = 0.0;                      // grains/s
+  double area_m2_ = 0.0, grain_kg_ = 0.0;  // insertion region's area, one grain's mass
   std::uint64_t total_ = 0;
   double z_top_m_ = 0.0, slab_m_ = 0.0, v0_ = 0.0, dt_s_ = 0.0;
   std::uint64_t batch_steps_ = 1;

@@ -1,0 +1,121 @@
+// The calibrated automaton's two bed-stress parameters (docs/calibration.md):
+// the in-layer contacts' lateral stress (CaParams::lateral_ratio) and the
+// wall friction mobilised with depth (CaParams::wall_mobilisation_m). Both
+// keep every invariant of the automaton: global balance to round-off, every
+// friction limit, and none of the runaway self-stress the automaton flags.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ca_fixtures.hpp"
+#include "silo/ca/automaton.hpp"
+#include "silo/geometry/shapes.hpp"
+
+using namespace silo;
+using namespace silo::ca;
+using namespace silo::ca::test;
+
+namespace {
+
+CaParams params(Rule rule, int layers, double lateral = 0.0, double mobilisation_m = 0.0) {
+  CaParams p;
+  p.rule = rule;
+  p.layers = layers;
+  p.grain_weight_N = 1.0;
+  p.lateral_ratio = lateral;
+  p.wall_mobilisation_m = mobilisation_m;
+  return p;
+}
+
+LatticeOptions bed(WallMode wall, bool in_layer) {
+  LatticeOptions o = options(0.005, wall);
+  o.in_layer_contacts = in_layer;
+  return o;
+}
+
+// K = p_h / p_v of a layer, from its sums.
+double lateral_of(const CaLayerResult& l, const Lattice& lat) {
+  return (l.wall_normal_N / (lat.perimeter_m() * lat.h())) / (l.vertical_load_N / lat.area_m2());
+}
+
+}  // namespace
+
+// The in-layer contacts' stress closes on the walls and leaves every
+// grain's load as it was: the floor, the wall friction and every split are
+// the plain automaton's bit for bit, for every rule and wall; only each
+// layer's wall normal force grows, by exactly c = lambda V h / (1.5 d) (V the
+// layer's mean vertical load per grain) times the phase's wall push.
+TEST(BedStress, LateralRatioOnlyAddsTheWallsNormalPush) {
+  for (const auto& section : {geometry::make_square(0.2), geometry::make_circle(0.2, 48)}) {
+    for (WallMode wall : {WallMode::grains, WallMode::smooth}) {
+      const Lattice plain(section, bed(wall, false)), lat(section, bed(wall, true));
+      for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+        CaRunOptions ro;
+        ro.seed = 7;
+        ro.keep_floor = true;
+        const CaResult a = run_ca(plain, params(rule, 120), ro);
+        const CaResult r = run_ca(lat, params(rule, 120, 0.4), ro);
+        EXPECT_LT(std::abs(r.balance_residual()), 1e-12) << to_string(rule) << " wall " << int(wall);
+        EXPECT_EQ(r.floor_N, a.floor_N) << to_string(rule);
+        EXPECT_EQ(r.wall_vertical_N, a.wall_vertical_N) << to_string(rule);
+        for (std::size_t k = 0; k < r.layers.size(); ++k) {
+          const auto& l = r.layers[k];
+          const double c = 0.4 * l.vertical_load_N / double(l.sites) * lat.h() / (1.5 * lat.d());
+          EXPECT_NEAR(l.wall_normal_N - a.layers[k].wall_normal_N, c * lat.phase(int(k % 3)).wall_push_total,
+                      1e-12 * l.vertical_load_N)
+              << to_string(rule) << " layer " << k;
+        }
+      }
+    }
+  }
+}
+
+// A straight wall of the square takes sigma_h = lambda p_v from the in-layer
+// contacts to within the lattice's discretisation along it: measured below.
+TEST(BedStress, TheWallTakesLambdaTimesTheVerticalStress) {
+  const auto square = geometry::make_square(0.2);
+  const Lattice lat(square, bed(WallMode::smooth, true));
+  const CaResult a = run_ca(lat, params(Rule::normal, 30), CaRunOptions{});
+  const CaResult r = run_ca(lat, params(Rule::normal, 30, 0.5), CaRunOptions{});
+  for (std::size_t k = 0; k < r.layers.size(); ++k) {
+    const double dK = lateral_of(r.layers[k], lat) - lateral_of(a.layers[k], lat);
+    EXPECT_NEAR(dK, 0.5, 0.05) << k;
+  }
+}
+
+// Wall friction mobilised with depth: at depth z the smooth wall's limit is
+// tan(phi_w) min(1, z / z_m), so every layer's p_w / p_h stays within it
+// (each contact's |T| <= mu N sums to the layer's); below z_m the full limit.
+TEST(BedStress, WallFrictionGrowsWithDepthWithinItsLimit) {
+  const auto square = geometry::make_square(0.2);
+  const Lattice lat(square, bed(WallMode::smooth, false));
+  const double z_m = 0.15;
+  CaRunOptions ro;
+  ro.seed = 4;
+  const CaResult full = run_ca(lat, params(Rule::random, 200), ro);
+  const CaResult ramp = run_ca(lat, params(Rule::random, 200, 0.0, z_m), ro);
+  EXPECT_LT(std::abs(ramp.balance_residual()), 1e-12);
+  EXPECT_EQ(ramp.counters.relaxed, 0);
+  for (std::size_t k = 0; k < ramp.layers.size(); ++k) {
+    const auto& l = ramp.layers[k];
+    const double f = std::min(1.0, (double(k) + 0.5) * lat.h() / z_m);
+    EXPECT_LE(l.wall_vertical_N, mu_w * f * l.wall_normal_N * (1 + 1e-9) + 1e-12) << k;
+  }
+  // Less friction near the surface: the walls carry less of the weight.
+  EXPECT_LT(ramp.wall_vertical_N, full.wall_vertical_N);
+}
+
+// A layer whose vertical load leaves [0, 2 x the weight above] is no
+// result (steep contacts can feed a self-stressed state; measured at 65 deg
+// before such friction was refused: p_v ~ -30 p_h). The automaton counts
+// such layers and the commands mark the run invalid; here a load pulling
+// the top layer up stands in for one.
+TEST(BedStress, LoadsOutsideTheWeightAreFlagged) {
+  const Lattice lat(geometry::make_square(0.1), bed(WallMode::smooth, false));
+  const CaResult calm = run_ca(lat, params(Rule::random, 40), CaRunOptions{});
+  EXPECT_EQ(calm.counters.unphysical_layers, 0);
+  CaRunOptions ro;
+  ro.top_loads = {{centre_cell(lat.phase(0)), Vec3(0, 0, 1e4)}};
+  const CaResult pulled = run_ca(lat, params(Rule::random, 40), ro);
+  EXPECT_GT(pulled.counters.unphysical_layers, 0);
+}
