@@ -58,54 +58,54 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
 // 10 deg, 0.08, 0.2 A/U fit a target of 32 / 14 deg, 0.3, 0 to 0.026). Each
 // pair is recovered with the other pinned by the bounds; the full search's
 // own test is that it fits (CalibrateCli).
-CaModel square_model(const geometry::SiloSection& section) {
+const Knobs kTruth{32.0, 14.0, 0.3, 4.0};
+
+// Calibrates against the ensemble of kTruth on a 0.1 m square (80 layers,
+// eight runs) with the angles or the bed-stress pair pinned at the truth.
+Calibration recover(bool pin_angles) {
+  const geometry::SiloSection section = geometry::make_square(0.1);
   CaModel model;
   model.section = &section;
   model.lattice.grain_diameter_m = 0.006;
   model.params.layers = 80;
   model.params.grain_weight_N = 1150 * 9.81 * M_PI * 0.006 * 0.006 * 0.006 / 6;
   model.runs = 8;
-  return model;
-}
-
-TEST(Calibrate, RecoversTheAnglesATargetWasMadeWith) {
-  const geometry::SiloSection section = geometry::make_square(0.1);
-  const CaModel model = square_model(section);
-  const Knobs truth{32.0, 14.0, 0.3, 4.0};
-  const WallProfile target = run_model(model, truth);
-  ASSERT_EQ(target.z_m.size(), 80u);
-  EXPECT_EQ(misfit(target, run_model(model, truth)).combined, 0.0);
+  const WallProfile target = run_model(model, kTruth);
+  EXPECT_EQ(target.z_m.size(), 80u);
+  EXPECT_EQ(misfit(target, run_model(model, kTruth)).combined, 0.0);
   Bounds b;
-  b.lateral_lo = b.lateral_hi = truth.lateral_ratio;
-  b.mobilisation_lo_R = b.mobilisation_hi_R = truth.wall_mobilisation_R;
+  if (pin_angles) {
+    b.friction_lo_deg = b.friction_hi_deg = kTruth.friction_angle_deg;
+    b.wall_lo_deg = b.wall_hi_deg = kTruth.wall_friction_angle_deg;
+  } else {
+    b.lateral_lo = b.lateral_hi = kTruth.lateral_ratio;
+    b.mobilisation_lo_R = b.mobilisation_hi_R = kTruth.wall_mobilisation_R;
+  }
   const Calibration c = calibrate(model, target, b, 0.1);
-  std::printf("recovered %.3f / %.3f deg (made with %.1f / %.1f), misfit %.4f, %zu evaluations\n",
-              c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, truth.friction_angle_deg,
-              truth.wall_friction_angle_deg, c.misfit.combined, c.trace.size());
-  // The misfit is flat within the eight runs' noise (some 2 % between
-  // neighbouring knobs) near its minimum: a degree or so.
-  EXPECT_NEAR(c.knobs.friction_angle_deg, truth.friction_angle_deg, 1.5);
-  EXPECT_NEAR(c.knobs.wall_friction_angle_deg, truth.wall_friction_angle_deg, 1.5);
+  std::printf(
+      "recovered %.3f / %.3f deg, %.3f, %.3f A/U (made with %.1f / %.1f, %.2f, %.1f), misfit %.4f, %zu "
+      "evaluations\n",
+      c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, c.knobs.lateral_ratio,
+      c.knobs.wall_mobilisation_R, kTruth.friction_angle_deg, kTruth.wall_friction_angle_deg,
+      kTruth.lateral_ratio, kTruth.wall_mobilisation_R, c.misfit.combined, c.trace.size());
+  // Away from the exact knobs the eight runs' draws land differently: a
+  // profile scatters by some 2 % between neighbouring knobs.
   EXPECT_LT(c.misfit.combined, 0.04);
   EXPECT_FALSE(c.at_bound);
+  return c;
+}
+
+// The misfit is flat within that noise near its minimum: a degree or so.
+TEST(Calibrate, RecoversTheAnglesATargetWasMadeWith) {
+  const Calibration c = recover(false);
+  EXPECT_NEAR(c.knobs.friction_angle_deg, kTruth.friction_angle_deg, 1.5);
+  EXPECT_NEAR(c.knobs.wall_friction_angle_deg, kTruth.wall_friction_angle_deg, 1.5);
 }
 
 TEST(Calibrate, RecoversTheBedStressATargetWasMadeWith) {
-  const geometry::SiloSection section = geometry::make_square(0.1);
-  const CaModel model = square_model(section);
-  const Knobs truth{32.0, 14.0, 0.3, 4.0};
-  const WallProfile target = run_model(model, truth);
-  Bounds b;
-  b.friction_lo_deg = b.friction_hi_deg = truth.friction_angle_deg;
-  b.wall_lo_deg = b.wall_hi_deg = truth.wall_friction_angle_deg;
-  const Calibration c = calibrate(model, target, b, 0.1);
-  std::printf("recovered %.3f, %.3f A/U (made with %.2f, %.1f), misfit %.4f, %zu evaluations\n",
-              c.knobs.lateral_ratio, c.knobs.wall_mobilisation_R, truth.lateral_ratio,
-              truth.wall_mobilisation_R, c.misfit.combined, c.trace.size());
-  EXPECT_NEAR(c.knobs.lateral_ratio, truth.lateral_ratio, 0.05);
-  EXPECT_NEAR(c.knobs.wall_mobilisation_R, truth.wall_mobilisation_R, 1.0);
-  EXPECT_LT(c.misfit.combined, 0.04);
-  EXPECT_FALSE(c.at_bound);
+  const Calibration c = recover(true);
+  EXPECT_NEAR(c.knobs.lateral_ratio, kTruth.lateral_ratio, 0.05);
+  EXPECT_NEAR(c.knobs.wall_mobilisation_R, kTruth.wall_mobilisation_R, 1.0);
 }
 
 }  // namespace
