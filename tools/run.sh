@@ -6,10 +6,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/deps.sh"
 "$root/tools/build.sh" release >/dev/null
-# Without arguments: --no-dem, seconds (the DEM of a 20,000-grain similar
-# silo takes many minutes on a small machine); with a config, as given.
+# Without arguments every model, the DEM of a ~17,000-grain similar silo
+# included (about 2.5 minutes on 2 cores); with a config, as given (add
+# --no-dem for seconds).
 if (($# == 0)); then
-  set -- "$root/configs/default.ini" --no-dem
+  set -- "$root/configs/default.ini"
 fi
 config=$1
 shift
