@@ -22,14 +22,16 @@ io::CaInputs prepare(const CommonOptions& opts, const io::Config& c, bool ensemb
 
 // A progress line a second on stderr, once past the first, for a long run.
 ca::LayerObserver progress_line(const CommonOptions& opts, int layers, Clock::time_point t_run,
-                                bool& printed) {
+                                ProgressLine& line) {
   if (opts.quiet) return {};
-  return [&printed, layers, t_run, last = t_run](int k, const ca::Phase&, const ca::LayerLoads&) mutable {
+  return [&line, layers, t_run, last = t_run](int k, const ca::Phase&, const ca::LayerLoads&) mutable {
     if (k % 64 != 0 || seconds_since(last) < 1.0) return;
     last = Clock::now();
     const double el = seconds_since(t_run);
-    std::fprintf(stderr, "\rca: layer %d/%d, %.0f s, eta %.0f s   ", k, layers, el, el / k * (layers - k));
-    printed = true;
+    char text[160];
+    std::snprintf(text, sizeof text, "ca: layer %d/%d, %.0f s, eta %.0f s   ", k, layers, el,
+                  el / k * (layers - k));
+    line.print(text);
   };
 }
 
@@ -65,10 +67,10 @@ io::RunResult run_ca_files(const CommonOptions& opts, const io::Config& config) 
   ca::CaRunOptions ro;
   ro.seed = opts.seed.value_or(1);
   const auto t_run = Clock::now();
-  bool printed = false;
-  ro.observer = progress_line(opts, in.setup.params.layers, t_run, printed);
+  ProgressLine line;
+  ro.observer = progress_line(opts, in.setup.params.layers, t_run, line);
   const ca::CaResult r = ca::run_ca(in.lattice, in.setup.params, ro);
-  if (printed) std::fprintf(stderr, "\n");
+  line.finish();
   const double run_s = seconds_since(t_run);
   io::RunResult run = io::ca_result(in, r, ro.seed, {seconds_since(t0), run_s, 0.0});
 
@@ -97,16 +99,17 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   eo.seed0 = opts.seed.value_or(1);
   eo.threads = opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const auto t_run = Clock::now();
-  bool printed = false;
+  ProgressLine line;
   eo.progress = [&](int done) {
     const double el = seconds_since(t_run);
     if (opts.quiet || el < 1.0) return;
-    std::fprintf(stderr, "\rensemble: %d/%d runs, %.1f s, eta %.0f s   ", done, e.runs, el,
-                 el / done * (e.runs - done));
-    printed = true;
+    char text[160];
+    std::snprintf(text, sizeof text, "ensemble: %d/%d runs, %.1f s, eta %.0f s   ", done, e.runs, el,
+                  el / done * (e.runs - done));
+    line.print(text, done == e.runs);
   };
   const ca::EnsembleResult r = ca::run_ensemble(in.lattice, in.setup.params, eo);
-  if (printed) std::fprintf(stderr, "\n");
+  line.finish();
   const double run_s = seconds_since(t_run);
   io::RunResult run = io::ensemble_result(in, r, e, eo, {seconds_since(t0), run_s, 0.0});
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <string>
 
 #include "cli.hpp"
 #include "dem_outputs.hpp"
@@ -78,6 +79,8 @@ struct Observed {
   EnergyLog energy;
   VtkSeries vtk;
   io::DemRunLog log;
+  ProgressLine line;
+  std::string phase;  // of the last progress line: a new phase always gets one
 };
 
 dem::SiloEngine build_engine(const io::Config& c, const dem::DemParams& p) {
@@ -113,12 +116,15 @@ dem::FillHooks observers(const CommonOptions& opts, const dem::DemParams& p, con
     if (opts.quiet) return;
     const double rate = double(engine.grains().size()) * double(pr.step - obs.log.first_step) /
                         std::max(seconds_since(t_run), 1e-9);
-    std::fprintf(
-        stderr,
-        "\rdem %-7s t = %.4f s  step %llu  %llu grains  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g "
+    char text[256];
+    std::snprintf(
+        text, sizeof text,
+        "dem %-7s t = %.4f s  step %llu  %llu grains  E_kin/(N m g d) = %.3g  unbalanced = %.3g  %.3g "
         "grain-steps/s ",
         pr.phase, pr.time_s, static_cast<unsigned long long>(pr.step),
         static_cast<unsigned long long>(pr.grains), pr.kinetic_ratio, pr.unbalanced, rate);
+    obs.line.print(text, obs.phase != pr.phase);
+    obs.phase = pr.phase;
   };
   hooks.frame_every = p.vtk_every;
   hooks.frame = [&opts, &obs](const dem::Engine& e) { obs.vtk.write_frame(opts.out_dir, e); };
@@ -185,7 +191,7 @@ io::RunResult run_dem_files(const CommonOptions& opts, const io::Config& c) {
   if (p.vtk_every != 0 && obs.vtk.last_step() != engine.steps()) obs.vtk.write_frame(opts.out_dir, engine);
   obs.log.times.run_s = seconds_since(t_run);
   obs.log.times.cpu_s = double(std::clock() - cpu_run) / CLOCKS_PER_SEC;  // all threads
-  if (!opts.quiet) std::fprintf(stderr, "\n");
+  obs.line.finish();
 
   obs.log.vtk_frames = obs.vtk.frames();
   obs.log.energy_inserted_J = obs.energy.last_inserted_J();

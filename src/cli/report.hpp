@@ -2,6 +2,7 @@
 // Pieces every command shares: wall-clock timing, a fit's stdout line and
 // the exit status of a finished run.
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,33 @@ using Clock = std::chrono::steady_clock;
 inline double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+// A progress line on stderr: rewritten in place ("\r") on a terminal; one
+// line each, at most every min_interval_s, into a log or a pipe, where "\r"
+// would pile every update onto one line.
+class ProgressLine {
+ public:
+  explicit ProgressLine(double min_interval_s = 2.0)
+      : tty_(isatty(fileno(stderr)) != 0), min_interval_s_(min_interval_s) {}
+  // Prints text (no newline) if it is due; `force` prints it anyway.
+  void print(const char* text, bool force = false) {
+    if (!tty_ && !force && printed_ && seconds_since(last_) < min_interval_s_) return;
+    std::fprintf(stderr, tty_ ? "\r%s" : "%s\n", text);
+    last_ = Clock::now();
+    printed_ = true;
+  }
+  // Ends the line in place on a terminal.
+  void finish() const {
+    if (tty_ && printed_) std::fprintf(stderr, "\n");
+  }
+  bool printed() const { return printed_; }
+
+ private:
+  bool tty_;
+  double min_interval_s_;
+  bool printed_ = false;
+  Clock::time_point last_ = Clock::now();
+};
 
 // For the commands that build their own summary (janssen, calibrate, compare).
 using io::fit_json;
