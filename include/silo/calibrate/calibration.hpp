@@ -3,14 +3,18 @@
 // (issue 17; docs/calibration.md). The CA on a rough wall of grains cannot
 // carry the DEM's wall friction (its wall contacts point 35 deg off the
 // vertical, so p_w/p_h >= sqrt 2), so the calibrated CA takes the smooth wall
-// and the `random` rule, and fits the two parameters that have no measured
+// and the `random` rule, and fits the four parameters that have no measured
 // counterpart in the lattice:
 //   - the lattice's friction angle (ca.friction_angle), which sets how far a
-//     load leans off the vertical and so the lateral ratio K = p_h/p_v;
-//   - the smooth wall's friction angle (ca.wall_friction_angle), which sets
-//     the friction the wall mobilises, p_w/p_h.
-// The two act nearly independently (docs/calibration.md's scan), so a
-// coarse grid and a compass search find the pair deterministically.
+//     load leans off the vertical and so the deep K = p_h/p_v;
+//   - the smooth wall's friction angle (ca.wall_friction_angle): p_w/p_h;
+//   - the in-layer contacts' lateral ratio (ca.lateral_ratio): K near the
+//     surface, where the loads have not yet leant;
+//   - the depth over which the wall friction is mobilised
+//     (ca.wall_mobilisation, in A/U).
+// A grid and a compass search from its best points fit them
+// deterministically; the profile, not each knob, is what the fit
+// determines (docs/calibration.md).
 //
 // Misfit of a model profile against the target, per quantity q = p_h, p_w:
 //   e_q = sqrt(mean_bands (q_model(z) - q_target(z))^2) / max_bands q_target,
