@@ -69,6 +69,15 @@ void write_compare_report(const CommonOptions& opts);
 void print_main_help();
 
 int run_check(const CommonOptions& opts);
+// The [compare] and [calibrate] keys, validated as those commands read them
+// (InputError naming the key): for `silo check`.
+void check_compare_keys(const io::Config& c);
+struct CalibrateKeys {
+  int runs = 32;
+  double resolution_deg = 0.2;
+  double band_height_m = 0.0;
+};
+CalibrateKeys read_calibrate_keys(const io::Config& c);
 int run_janssen(const CommonOptions& opts);
 int run_ca(const CommonOptions& opts);
 int run_ensemble(const CommonOptions& opts);

@@ -164,21 +164,29 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
 
 }  // namespace
 
+CalibrateKeys read_calibrate_keys(const io::Config& c) {
+  CalibrateKeys k;
+  k.runs = io::read_int(c.raw, "calibrate.runs", 32);
+  if (k.runs < 2 || k.runs > 100000)
+    throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
+  k.resolution_deg = io::read_double(c.raw, "calibrate.resolution", 0.2);
+  if (!(k.resolution_deg >= 1e-3 && k.resolution_deg <= 5.0))
+    throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
+  k.band_height_m = io::read_double(c.raw, "calibrate.band_height", 4.0 * c.material.grain_diameter_m);
+  if (!(k.band_height_m > 0.0 && k.band_height_m <= c.silo.height_m))
+    throw InputError(io::describe(c.raw, "calibrate.band_height") + ": must be in (0, silo.height] m");
+  return k;
+}
+
 io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
   io::require_flat_floor(c, "the calibrated lattice automaton");
   io::CaSetup setup = io::read_ca_setup(c, ca::Rule::random);
-  const int runs = io::read_int(c.raw, "calibrate.runs", 32);
-  if (runs < 2 || runs > 100000)
-    throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
-  const double resolution = io::read_double(c.raw, "calibrate.resolution", 0.2);
-  if (!(resolution >= 1e-3 && resolution <= 5.0))
-    throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
+  const CalibrateKeys keys = read_calibrate_keys(c);
+  const int runs = keys.runs;
+  const double resolution = keys.resolution_deg, band_m = keys.band_height_m;
   io::ensure_output_dir(opts.out_dir);
 
-  const double band_m = io::read_double(c.raw, "calibrate.band_height", 4.0 * c.material.grain_diameter_m);
-  if (!(band_m > 0.0 && band_m <= c.silo.height_m))
-    throw InputError(io::describe(c.raw, "calibrate.band_height") + ": must be in (0, silo.height] m");
   const Reference ref = dem_reference(opts, c, band_m);
   nlohmann::json s =
       summary_header("calibrate", c, io::make_reference_setup(c, c.reference.packing_fraction));

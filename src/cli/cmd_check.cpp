@@ -3,21 +3,38 @@
 
 #include "cli.hpp"
 #include "silo/io/ca_config.hpp"
+#include "silo/io/dem_config.hpp"
 #include "silo/io/deposit_config.hpp"
 #include "silo/io/references.hpp"
 
 namespace silo::cli {
+
+namespace {
+
+bool section_present(const io::Config& c, const char* prefix) {
+  const auto it = c.raw.values.lower_bound(prefix);
+  return it != c.raw.values.end() && it->first.rfind(prefix, 0) == 0;
+}
+
+}  // namespace
 
 int run_check(const CommonOptions& opts) {
   const io::Config c = load_config(opts);
   const auto& s = c.silo.section;
   const auto ref = io::make_reference_setup(c, c.reference.packing_fraction, io::UnitWeightBasis::config);
   // A [deposit] section is validated against the silo and material here too (exit 2 naming the key).
-  const auto dep = c.raw.values.lower_bound("deposit.");
-  const bool has_deposit = dep != c.raw.values.end() && dep->first.rfind("deposit.", 0) == 0;
+  const bool has_deposit = section_present(c, "deposit.");
   const io::DepositSetup deposit = has_deposit ? io::read_deposit_setup(c) : io::DepositSetup{};
   // The automaton's keys (all defaulted) too: `silo ca` runs on every config.
   const io::CaSetup ca = io::read_ca_setup(c);
+  // And every other command's section: [dem] (its parameters and their
+  // limits; the time step against the contact time and the insertion rate
+  // need the engine, which `silo dem` checks before it runs), [compare] and
+  // [calibrate] as those commands read them.
+  const bool has_dem = section_present(c, "dem.");
+  const dem::DemParams dem = io::read_dem_params(c);
+  check_compare_keys(c);
+  const CalibrateKeys cal = read_calibrate_keys(c);
   std::printf("config %s: valid\n", c.raw.file.c_str());
   std::printf("section        %s, %zu vertices, %s\n", c.shape.c_str(), s.vertices().size(),
               s.is_convex() ? "convex" : "non-convex");
@@ -60,6 +77,13 @@ int run_check(const CommonOptions& opts) {
                 deposit.params.max_radius_m(), deposit.params.fill == deposit::Fill::rain ? "rain" : "point",
                 deposit.params.wall == deposit::WallModel::spheres ? "spheres" : "planes",
                 deposit.forces.friction ? "friction (no lift)" : "frictionless");
+  if (has_dem)
+    std::printf("dem            %llu grains, %s insertion, %s contact, mu = %.4g, mu_w = %.4g\n",
+                static_cast<unsigned long long>(dem.grains), dem.insert.c_str(), dem.contact.c_str(),
+                dem.friction, dem.wall_friction);
+  if (section_present(c, "calibrate."))
+    std::printf("calibrate      %d runs per ensemble, resolution %.4g deg, bands of %.4g m\n", cal.runs,
+                cal.resolution_deg, cal.band_height_m);
   return 0;
 }
 

@@ -245,6 +245,11 @@ void print_table(const std::vector<Entry>& models, const nlohmann::json& per, co
 
 }  // namespace
 
+void check_compare_keys(const io::Config& c) {
+  read_budget(c);
+  check_calibration_file(c);
+}
+
 int run_compare(const CommonOptions& opts) {
   const auto t0 = Clock::now();
   const io::Config c = load_config(opts);

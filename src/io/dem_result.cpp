@@ -39,7 +39,9 @@ Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, double
                   static_cast<unsigned long long>(p.grains));
     v.reasons.push_back(buf);
   }
-  if (!(std::abs(balance_error) <= kBalanceTolerance)) {
+  if (!std::isfinite(balance_error)) {
+    v.reasons.push_back("no weight in the silo to balance (no grain inserted yet, or none sampled)");
+  } else if (!(std::abs(balance_error) <= kBalanceTolerance)) {
     std::snprintf(buf, sizeof buf,
                   "the wall and floor forces carry the weight to %.3g, more than the tolerance %g: the bed "
                   "was still moving in the averaging window",

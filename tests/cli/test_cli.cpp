@@ -35,6 +35,28 @@ TEST(Cli, EveryShippedConfigPassesCheck) {
   EXPECT_GE(n, 5);
 }
 
+// `silo check` reads every command's section as that command does, so a bad
+// [dem], [compare] or [calibrate] value in a config fails the check, not
+// only the run.
+TEST(Cli, CheckValidatesTheDemCompareAndCalibrateSections) {
+  const auto cfg = write_config("check_sections.ini", good);
+  for (const auto& [set, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"dem.restitution=2", "dem.restitution = 2: must be in (0, 1] (--set)"},
+           {"dem.steps_per_contact=10", "dem.steps_per_contact = 10: must be in [20, 1e4]"},
+           {"compare.dem_grains=5", "compare.dem_grains = 5 (--set): must be in [100, 1e7]"},
+           {"compare.calibration=/no/such/file.ini",
+            "compare.calibration = /no/such/file.ini (--set): no such file"},
+           {"calibrate.runs=1", "calibrate.runs = 1 (--set): must be in [2, 1e5]"},
+           {"calibrate.band_height=-1", "calibrate.band_height = -1 (--set): must be in (0, silo.height]"}}) {
+    const auto r = run_silo("check --config " + cfg.string() + " --set " + set, "check_sections");
+    EXPECT_EQ(r.status, 2) << set;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << set << ": " << r.err;
+  }
+  const auto ok = run_silo("check --config " + cfg.string() + " --set dem.grains=500", "check_sections_ok");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("dem            500 grains"), std::string::npos) << ok.out;
+}
+
 TEST(Cli, JanssenWritesCsvAndSummary) {
   const auto out = scratch_dir("janssen_out");
   const auto cfg = write_config("good.ini", good);
