@@ -52,7 +52,7 @@ CaLayerResult Sweep::layer(int k) {
 // beside the wall is pushed toward it from the inside and back by the wall.
 // So no grain's load changes (the splits, their friction limits and the
 // vertical balance are untouched) and the field closes on the walls: each
-// takes c per missing neighbour, along its normal (OpenSide::wall_push).
+// takes c per missing neighbour, along its normal (Phase::wall_push_total).
 // Over a closed section the pushes sum to zero horizontally. The layer's
 // mean, not each grain's own load, sets c, as a lateral stress of the bed.
 void Sweep::lateral(const Phase& ph, LayerSums& sums) const {
@@ -251,11 +251,10 @@ void Sweep::finish(CaResult& res) {
   // Every split is exact and within its friction cones, yet contacts
   // steeper than the friction's complement (the ring's, 54.7 deg off the
   // vertical, for phi > 35.3 deg) can push their supports up, and strongly
-  // leaning loads (ca.lateral_ratio) can feed on that into a self-stressed
-  // state whose loads grow layer by layer without bound while the walls
-  // hold them. A layer's vertical load then leaves [0, W_above] far: below
-  // zero, or above twice the weight above (walls that hold the bed down
-  // add to it, but not a second weight).
+  // leaning loads can feed on that into a self-stressed state whose loads
+  // grow layer by layer without bound while the walls hold them. A layer's vertical load then leaves [0,
+  // W_above] far: below zero, or above twice the weight above (walls that hold the bed down add to it, but
+  // not a second weight).
   for (const auto& l : res.layers) {
     res.weight_N += l.weight_N;
     res.wall_vertical_N += l.wall_vertical_N;

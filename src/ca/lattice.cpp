@@ -215,7 +215,6 @@ void Lattice::build_in_layer(int p, const geometry::SiloSection& s) {
         const Vec2 nw = s.edges()[s.nearest_wall(ph.position[cell] + d_ * n).edge].outward_normal;
         push += std::max(0.0, n.dot(nw));
       }
-      if (push > 0.0) ph.open_sides.push_back({cell, push});
       ph.wall_push_total += push;
     }
   }

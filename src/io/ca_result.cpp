@@ -76,7 +76,7 @@ io::Validity ca_validity(const ca::CaCounters& c, const CaInputs& in) {
         " layer(s) carried a vertical load below zero or above twice the weight above: a self-stressed state "
         "that steep contacts amplified, not a result (lattice friction " +
         format_double(std::atan(in.setup.lattice.mu) * 180 / 3.14159265358979323846) +
-        " deg, ca.lateral_ratio = " + format_double(in.setup.params.lateral_ratio) + "; lower either)");
+        " deg; a lower ca.friction_angle keeps the contacts' forces pointing down)");
   return v;
 }
 

@@ -70,6 +70,35 @@ TEST(BedStress, LateralRatioOnlyAddsTheWallsNormalPush) {
   }
 }
 
+// Without walls the lattice has no open side: the in-layer contacts push
+// every grain evenly, and the results are the plain automaton's bit for bit.
+// On a section with walls a ratio of 0 leaves them out entirely.
+TEST(BedStress, NoOpenSideOrNoRatioLeavesTheAutomatonAsItWas) {
+  const auto rect = geometry::make_rectangle(0.1, 0.1);
+  LatticeOptions periodic = options(0.005, WallMode::grains, true);
+  const Lattice plain(rect, periodic);
+  periodic.in_layer_contacts = true;
+  const Lattice pushed(rect, periodic);
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(pushed.phase(p).wall_push_total, 0.0);
+  CaRunOptions ro;
+  ro.seed = 2;
+  ro.keep_floor = true;
+  const CaResult a = run_ca(plain, params(Rule::random, 60), ro);
+  const CaResult b = run_ca(pushed, params(Rule::random, 60, 0.5), ro);
+  ASSERT_EQ(a.floor.size(), b.floor.size());
+  for (std::size_t i = 0; i < a.floor.size(); ++i) EXPECT_EQ(a.floor[i].force_N, b.floor[i].force_N) << i;
+  for (std::size_t k = 0; k < a.layers.size(); ++k)
+    EXPECT_EQ(a.layers[k].wall_normal_N, b.layers[k].wall_normal_N);
+
+  const auto square = geometry::make_square(0.2);
+  const Lattice walls(square, bed(WallMode::smooth, false)), walls_in(square, bed(WallMode::smooth, true));
+  EXPECT_GT(walls_in.phase(0).wall_push_total, 0.0);
+  const CaResult c = run_ca(walls, params(Rule::random, 60), ro);
+  const CaResult d = run_ca(walls_in, params(Rule::random, 60), ro);
+  for (std::size_t k = 0; k < c.layers.size(); ++k)
+    EXPECT_EQ(c.layers[k].wall_normal_N, d.layers[k].wall_normal_N);
+}
+
 // A straight wall of the square takes sigma_h = lambda p_v from the in-layer
 // contacts to within the lattice's discretisation along it: measured below.
 TEST(BedStress, TheWallTakesLambdaTimesTheVerticalStress) {

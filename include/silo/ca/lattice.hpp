@@ -42,8 +42,8 @@ struct LatticeOptions {
   // the grain (the three touching ones and the three across the hollow, at
   // 54.7 deg from the vertical): the seed's non-unique case.
   int supports = 3;
-  // Build each phase's in-layer contact table (Phase::open_sides), which the
-  // lateral pass of ca.lateral_ratio needs; off, the lattice is as before.
+  // Measure each phase's in-layer wall push (Phase::wall_push_total), which
+  // ca.lateral_ratio needs; off, the lattice is as before.
   bool in_layer_contacts = false;
 };
 
@@ -82,16 +82,6 @@ struct Ring {
   std::array<std::int32_t, 3> target{};
 };
 
-// A site that misses in-layer neighbours: the in-layer contacts inside push
-// it toward the wall there, and the wall pushes back; wall_push is the sum,
-// over the missing neighbours m, of max(0, n_m . n_wall(m)), n_m the unit
-// plan vector toward m and n_wall(m) the outward normal of the edge nearest
-// to m: the wall's normal force per unit in-layer contact force.
-struct OpenSide {
-  std::int32_t cell = 0;
-  double wall_push = 0.0;
-};
-
 struct Phase {
   std::int32_t cells = 0;
   std::vector<Vec2> position;          // plan position of each cell, m
@@ -99,10 +89,13 @@ struct Phase {
   std::vector<Run> runs;
   std::vector<BoundarySite> boundary;
   std::vector<SixSite> six;  // supports = 6 only (then `runs` is empty)
-  // With LatticeOptions::in_layer_contacts: the material cells that miss
-  // some of their six in-layer neighbours (beside a wall or a hole).
-  std::vector<OpenSide> open_sides;
-  double wall_push_total = 0.0;  // the sum of their wall_push
+  // With LatticeOptions::in_layer_contacts: the walls' normal force per
+  // unit in-layer contact force. A site that misses in-layer neighbours
+  // (beside a wall or a hole) is pushed toward the wall there by the
+  // contacts inside, and the wall pushes back; it adds, over the missing
+  // neighbours m, max(0, n_m . n_wall(m)), n_m the unit plan vector toward m
+  // and n_wall(m) the outward normal of the edge nearest to m.
+  double wall_push_total = 0.0;
   bool has_in_layer = false;
 };
 
