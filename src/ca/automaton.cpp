@@ -252,9 +252,10 @@ void Sweep::finish(CaResult& res) {
   // steeper than the friction's complement (the ring's, 54.7 deg off the
   // vertical, for phi > 35.3 deg) can push their supports up, and strongly
   // leaning loads can feed on that into a self-stressed state whose loads
-  // grow layer by layer without bound while the walls hold them. A layer's vertical load then leaves [0,
-  // W_above] far: below zero, or above twice the weight above (walls that hold the bed down add to it, but
-  // not a second weight).
+  // grow layer by layer without bound while the walls hold them. A layer's
+  // vertical load then leaves [0, W_above] far: below zero, or above twice
+  // the weight above (walls that hold the bed down add to it, but not a
+  // second weight).
   for (const auto& l : res.layers) {
     res.weight_N += l.weight_N;
     res.wall_vertical_N += l.wall_vertical_N;

@@ -40,13 +40,12 @@ struct Axis {
 std::array<Axis, kKnobs> axes_of(const Bounds& b) {
   // An axis pinned by its bounds (lo = hi) is one grid point, and no edge.
   auto grid = [](double lo, double hi, int n) { return hi > lo ? n : 1; };
-  return {Axis{b.friction_lo_deg, b.friction_hi_deg, grid(b.friction_lo_deg, b.friction_hi_deg, 6), 1.0,
-               b.friction_hi_deg > b.friction_lo_deg},
-          Axis{b.wall_lo_deg, b.wall_hi_deg, grid(b.wall_lo_deg, b.wall_hi_deg, 7), 1.0,
-               b.wall_hi_deg > b.wall_lo_deg},
-          Axis{b.lateral_lo, b.lateral_hi, grid(b.lateral_lo, b.lateral_hi, 3), 1.0 / 50.0, false},
-          Axis{b.mobilisation_lo_R, b.mobilisation_hi_R, grid(b.mobilisation_lo_R, b.mobilisation_hi_R, 3),
-               1.0 / 5.0, false}};
+  return {
+      Axis{b.friction_lo_deg, b.friction_hi_deg, grid(b.friction_lo_deg, b.friction_hi_deg, 6), 1.0, true},
+      Axis{b.wall_lo_deg, b.wall_hi_deg, grid(b.wall_lo_deg, b.wall_hi_deg, 7), 1.0, true},
+      Axis{b.lateral_lo, b.lateral_hi, grid(b.lateral_lo, b.lateral_hi, 3), 1.0 / 50.0, false},
+      Axis{b.mobilisation_lo_R, b.mobilisation_hi_R, grid(b.mobilisation_lo_R, b.mobilisation_hi_R, 3),
+           1.0 / 5.0, false}};
 }
 
 bool inside(const Point& x, const std::array<Axis, kKnobs>& ax) {
@@ -57,8 +56,8 @@ bool inside(const Point& x, const std::array<Axis, kKnobs>& ax) {
 
 bool on_edge(const Point& x, const std::array<Axis, kKnobs>& ax, double tol_deg) {
   for (int i = 0; i < kKnobs; ++i) {
+    if (ax[i].grid == 1) continue;  // pinned
     const double tol = tol_deg * ax[i].per_deg;
-    if (ax[i].grid == 1) continue;
     if (ax[i].hi - x[i] < tol || (ax[i].edge_at_low && x[i] - ax[i].lo < tol)) return true;
   }
   return false;
