@@ -96,7 +96,7 @@ void for_each_rule(F&& f) {
 inline RuleKernel rule_kernel(Rule rule) {
   RuleKernel out;
   for_each_rule([&](auto r) {
-    if (r.info.rule == rule) out = r;
+    if (r.info.value == rule) out = r;
   });
   return out;
 }

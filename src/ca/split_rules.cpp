@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "silo/common/error.hpp"
+#include "silo/common/keywords.hpp"
 
 namespace silo::ca {
 namespace {
@@ -339,20 +340,9 @@ const std::vector<RuleInfo>& rule_table() {
   return table;
 }
 
-Rule parse_rule(const std::string& word) {
-  std::string list;
-  for (const auto& r : rule_table()) {
-    if (word == r.word) return r.rule;
-    list += (list.empty() ? "" : ", ") + std::string(r.word);
-  }
-  throw InputError("ca.rule: unknown rule '" + word + "' (expected one of: " + list + ")");
-}
+Rule parse_rule(const std::string& word) { return from_word(rule_table(), word, "ca.rule", "rule"); }
 
-const char* to_string(Rule r) {
-  for (const auto& e : rule_table())
-    if (e.rule == r) return e.word;
-  return "?";
-}
+const char* to_string(Rule r) { return word_of(rule_table(), r); }
 
 SplitCheck check_split(const Vec3& F, const ContactSet& c, const SplitResult& s) {
   SplitCheck out;

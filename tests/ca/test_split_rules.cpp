@@ -224,7 +224,7 @@ TEST(SplitRules, QmodelFractionsAreUniformOnTheSimplex) {
 }
 
 TEST(SplitRules, RuleTableParsesEveryWord) {
-  for (const auto& r : rule_table()) EXPECT_EQ(parse_rule(r.word), r.rule);
+  for (const auto& r : rule_table()) EXPECT_EQ(parse_rule(r.word), r.value);
   EXPECT_THROW(parse_rule("magic"), std::exception);
 }
 

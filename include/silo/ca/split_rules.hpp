@@ -146,9 +146,9 @@ void qmodel_fractions(Rng& rng, int n, double* q);  // n contacts (six-support s
 // The config word -> rule table (STYLE §5), made from the rules' own
 // entries (src/ca/rules.hpp, where a rule is added).
 enum class Rule { normal, friction, random, qmodel };
-struct RuleInfo {
+struct RuleInfo {  // a row for common/keywords.hpp: word <-> value
   const char* word;
-  Rule rule;
+  Rule value;
   const char* summary;
 };
 const std::vector<RuleInfo>& rule_table();
