@@ -276,7 +276,11 @@ std::vector<std::string> written(const dem::DemParams& p, const Observed& obs, b
 
 io::RunResult run_dem_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
-  const dem::DemParams p = io::read_dem_params(c);
+  const dem::DemParams p = [&] {
+    dem::DemParams q = io::read_dem_params(c);
+    q.seed = opts.seed.value_or(1);
+    return q;
+  }();
   io::ensure_output_dir(opts.out_dir);
   if (opts.threads) omp_set_num_threads(*opts.threads);
   dem::SiloEngine built = build_engine(c, p);

@@ -7,45 +7,42 @@
 #include "silo/common/vec.hpp"  // pi
 
 namespace silo::dem {
-namespace {
-
-double y_star(const LawInputs& in) {
-  return in.youngs_modulus_Pa / (2.0 * (1.0 - in.poisson_ratio * in.poisson_ratio));
-}
-double g_star(const LawInputs& in) {
-  return in.youngs_modulus_Pa / (4.0 * (2.0 - in.poisson_ratio) * (1.0 + in.poisson_ratio));
-}
-
-}  // namespace
-
-// Hooke constants of one pair class (formulas in contact_law.hpp).
-PairConstants HookeLaw::constants(const LawInputs& in, PairConstants p) {
-  const double ys = y_star(in);
-  const double sr = std::sqrt(p.r_eff_m);
-  const double v2 = in.characteristic_velocity_m_s * in.characteristic_velocity_m_s;
-  p.k_n = 16.0 / 15.0 * sr * ys * std::pow(15.0 * p.m_eff_kg * v2 / (16.0 * sr * ys), 0.2);
+LawFactors law_factors(const LawInputs& in) {
+  LawFactors f;
+  f.y_star_Pa = in.youngs_modulus_Pa / (2.0 * (1.0 - in.poisson_ratio * in.poisson_ratio));
+  f.g_star_Pa = in.youngs_modulus_Pa / (4.0 * (2.0 - in.poisson_ratio) * (1.0 + in.poisson_ratio));
+  f.v_c2 = in.characteristic_velocity_m_s * in.characteristic_velocity_m_s;
+  f.elastic = in.restitution >= 1.0;
   const double le = std::log(in.restitution);
+  f.hooke_damp = 1.0 + (pi / le) * (pi / le);
+  f.hertz_damp = -2.0 * std::sqrt(5.0 / 6.0) * (le / std::sqrt(le * le + pi * pi));
+  f.cohesion_Pa = in.cohesion_Pa;
+  return f;
+}
+
+// Hooke constants of one pair (formulas in contact_law.hpp).
+PairConstants HookeLaw::constants(const LawFactors& f, PairConstants p) {
+  const double ys = f.y_star_Pa;
+  const double sr = std::sqrt(p.r_eff_m);
+  p.k_n = 16.0 / 15.0 * sr * ys * std::pow(15.0 * p.m_eff_kg * f.v_c2 / (16.0 * sr * ys), 0.2);
   // e = 1: no damping (the limit of the formula as ln e -> 0).
-  p.gamma_n =
-      in.restitution >= 1.0 ? 0.0 : std::sqrt(4.0 * p.m_eff_kg * p.k_n / (1.0 + (pi / le) * (pi / le)));
+  p.gamma_n = f.elastic ? 0.0 : std::sqrt(4.0 * p.m_eff_kg * p.k_n / f.hooke_damp);
   p.k_t = 2.0 / 7.0 * p.k_n;
   p.gamma_t = p.gamma_n;
-  p.k_cohesion = 2.0 * pi * p.r_eff_m * in.cohesion_Pa;
+  p.k_cohesion = 2.0 * pi * p.r_eff_m * f.cohesion_Pa;
   return p;
 }
 
-// Hertz-Mindlin coefficients of one pair class (formulas in contact_law.hpp).
-PairConstants HertzLaw::constants(const LawInputs& in, PairConstants p) {
-  const double ys = y_star(in);
+// Hertz-Mindlin coefficients of one pair (formulas in contact_law.hpp).
+PairConstants HertzLaw::constants(const LawFactors& f, PairConstants p) {
+  const double ys = f.y_star_Pa;
   const double sr = std::sqrt(p.r_eff_m);
-  const double le = std::log(in.restitution);
-  const double beta = le / std::sqrt(le * le + pi * pi);
-  const double c = -2.0 * std::sqrt(5.0 / 6.0) * beta;
+  const double c = f.hertz_damp;
   p.k_n = 4.0 / 3.0 * ys * sr;
   p.gamma_n = c * std::sqrt(2.0 * ys * sr * p.m_eff_kg);
-  p.k_t = 8.0 * g_star(in) * sr;
+  p.k_t = 8.0 * f.g_star_Pa * sr;
   p.gamma_t = c * std::sqrt(p.k_t * p.m_eff_kg);
-  p.k_cohesion = 2.0 * pi * p.r_eff_m * in.cohesion_Pa;
+  p.k_cohesion = 2.0 * pi * p.r_eff_m * f.cohesion_Pa;
   return p;
 }
 
@@ -56,7 +53,7 @@ double HookeLaw::contact_time_s(const PairConstants& p, const LawInputs&) {
 }
 
 double HertzLaw::contact_time_s(const PairConstants& p, const LawInputs& in) {
-  const double e_star = y_star(in);
+  const double e_star = law_factors(in).y_star_Pa;
   return 2.87 *
          std::pow(p.m_eff_kg * p.m_eff_kg / (p.r_eff_m * e_star * e_star * in.characteristic_velocity_m_s),
                   0.2);
@@ -68,7 +65,8 @@ namespace {
 template <class Law>
 ContactLawInfo row(const char* description) {
   return {Law::keyword, description, [](const LawInputs& in, const PairConstants& g, const PairConstants& w) {
-            return ContactLaw{Law{Law::constants(in, g), Law::constants(in, w)}};
+            const LawFactors f = law_factors(in);
+            return ContactLaw{Law{Law::constants(f, g), Law::constants(f, w), f}};
           }};
 }
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+
+#include "silo/common/rng.hpp"
 
 #include "silo/common/error.hpp"
 
@@ -35,8 +38,13 @@ const char* to_string(StopReason r) { return r == StopReason::settled ? "settled
 
 Particles lattice_grains(const geometry::SiloSection& section, double height_m, double d_m, double rho_kg_m3,
                          const DemParams& p) {
-  const double a = p.lattice_spacing_d * d_m;
-  const double r = 0.5 * d_m;
+  const RadiusDistribution sizes = grain_sizes(p, d_m);
+  // Spacing and wall clearance for the largest grain: 2 r_max is d for one size.
+  const double d_site = 2.0 * sizes.max_radius_m();
+  const double a = p.lattice_spacing_d * d_site;
+  const double r = 0.5 * d_site;
+  // A stream of its own for the sites' radii; a single size draws nothing.
+  Rng radii(p.seed ^ 0x6c61747469636572ULL);  // "latticer"
   const Vec2 lo = section.bbox_min();
   const Vec2 hi = section.bbox_max();
   const int ni = static_cast<int>(std::floor((hi.x() - lo.x()) / a));
@@ -54,7 +62,7 @@ Particles lattice_grains(const geometry::SiloSection& section, double height_m, 
         const Vec3 v(lattice_velocity(i, j, k, 0, p.initial_speed_m_s),
                      lattice_velocity(i, j, k, 1, p.initial_speed_m_s),
                      lattice_velocity(i, j, k, 2, p.initial_speed_m_s));
-        out.add(Vec3(xy.x(), xy.y(), (k + 0.5) * a), v, r, rho_kg_m3);
+        out.add(Vec3(xy.x(), xy.y(), (k + 0.5) * a), v, sizes.draw(radii), rho_kg_m3);
       }
   if (out.size() < p.grains)
     throw InputError("dem.grains = " + std::to_string(p.grains) + ": the lattice (spacing " +
@@ -69,19 +77,44 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   if (p.discharge_at_s && silo.outlet.shape == geometry::OutletShape::none)
     throw InputError("dem.discharge_at = " + std::to_string(*p.discharge_at_s) +
                      " s: the silo has no outlet to open (silo.outlet_shape = none)");
-  const double r = 0.5 * d_m;
-  const double m = rho_kg_m3 * pi * d_m * d_m * d_m / 6.0;
+  const RadiusDistribution sizes = grain_sizes(p, d_m);
+  const double r = sizes.max_radius_m();
+  const auto pair_class = [&](double r_i, double r_j) {  // r_j = 0: grain i and a wall
+    const double m_i = rho_kg_m3 * 4.0 / 3.0 * pi * r_i * r_i * r_i;
+    const double m_j = rho_kg_m3 * 4.0 / 3.0 * pi * r_j * r_j * r_j;
+    PairConstants c;
+    c.r_eff_m = r_j == 0.0 ? r_i : r_i * r_j / (r_i + r_j);
+    c.m_eff_kg = r_j == 0.0 ? m_i : m_i * m_j / (m_i + m_j);
+    return c;
+  };
   PairConstants grain, wall;
-  grain.r_eff_m = 0.5 * r;
-  grain.m_eff_kg = 0.5 * m;
+  if (sizes.one_size()) {  // the one-size classes, as they always were
+    const double m = rho_kg_m3 * pi * (2 * r) * (2 * r) * (2 * r) / 6.0;
+    grain.r_eff_m = 0.5 * r;
+    grain.m_eff_kg = 0.5 * m;
+    wall.r_eff_m = r;
+    wall.m_eff_kg = m;
+  } else {  // per pair in the force stage; the classes keep mu, mu_r and the largest grains
+    grain = pair_class(r, r);
+    wall = pair_class(r, 0.0);
+  }
   grain.mu = p.friction;
-  wall.r_eff_m = r;
-  wall.m_eff_kg = m;
   wall.mu = p.wall_friction;
   grain.mu_roll = wall.mu_roll = p.rolling_friction;
   EngineSetup s;
   s.law = make_contact_law(p.contact, p.law, grain, wall);
-  const double t_c = contact_time_s(s.law, p.law);
+  double t_c = contact_time_s(s.law, p.law);
+  if (!sizes.one_size()) {
+    // The shortest collision of any pair: the extremes of r* and m* lie at
+    // the smallest and largest radii (grain-grain and grain-wall).
+    const double lo_r = sizes.min_radius_m();
+    for (const auto& [ri, rj] : {std::pair{lo_r, lo_r}, {lo_r, r}, {lo_r, 0.0}, {r, 0.0}}) {
+      PairConstants c = pair_class(ri, rj);
+      c.mu = p.friction;
+      t_c = std::min(t_c, contact_time_s(make_contact_law(p.contact, p.law, c, c), p.law));
+    }
+  }
+  s.per_pair_constants = !sizes.one_size();
   s.dt_s = resolve_time_step(p, t_c);
   s.max_radius_m = r;
   s.grid_grains = p.grains;
@@ -168,7 +201,7 @@ void discharge_iteration(Engine& e, FillState& st, const DemParams& p, double d_
     st.discharge_t_s.push_back(e.time_s());
     st.discharge_kg.push_back(e.removed_kg());
   }
-  if (open) e.remove_below(e.setup().walls.floor_z_m - 2.0 * d_m);
+  if (open) e.remove_below(e.setup().walls.floor_z_m - std::max(2.0 * d_m, 2.0 * e.setup().max_radius_m));
   DischargeLoads& w = st.loads;
   if (w.window_done == 0) {
     w.window_from_s = e.time_s();

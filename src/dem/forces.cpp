@@ -54,12 +54,18 @@ void Engine::compute_forces(bool record, double kick_h) {
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
         const bool rolling = law.grain.mu_roll > 0.0 || law.wall.mu_roll > 0.0;
-        if (record)
-          forces<Law, true, true>(law, kick_h);
-        else if (rolling)
-          forces<Law, false, true>(law, kick_h);
+        const auto run = [&]<bool PerPair>() {
+          if (record)
+            forces<Law, true, true, PerPair>(law, kick_h);
+          else if (rolling)
+            forces<Law, false, true, PerPair>(law, kick_h);
+          else
+            forces<Law, false, false, PerPair>(law, kick_h);
+        };
+        if (s_.per_pair_constants)
+          run.template operator()<true>();
         else
-          forces<Law, false, false>(law, kick_h);
+          run.template operator()<false>();
       },
       s_.law);
 }
@@ -79,9 +85,9 @@ PairArrays Engine::pair_arrays(const Law& law) {
                     s_.damping_1_s};
 }
 
-template <class Law, bool Record, bool Rolling>
+template <class Law, bool Record, bool Rolling, bool PerPair>
 void Engine::forces(const Law& law, double kick_h) {
-  if constexpr (std::is_same_v<Law, HookeLaw> && !Record && !Rolling) {
+  if constexpr (std::is_same_v<Law, HookeLaw> && !Record && !Rolling && !PerPair) {
     std::uint32_t longest = 0;
     for (std::size_t i = 0; i < p_.size(); ++i)
       longest = std::max(longest, lists_.offset[i + 1] - lists_.offset[i]);
@@ -94,15 +100,15 @@ void Engine::forces(const Law& law, double kick_h) {
       return;
     }
   }
-  pair_pass<Law, Record, Rolling>(law);
-  gather<Law, Record, Rolling>(law, kick_h);
+  pair_pass<Law, Record, Rolling, PerPair>(law);
+  gather<Law, Record, Rolling, PerPair>(law, kick_h);
 }
 
 // Pass 1, per row grain i (parallel over rows; only i's own accumulators are
 // written): gravity and global damping, then every pair of i's row once
 // (partner j, n from j to i), the force on i summed in row order and stored in
 // the entry for the partner's gather.
-template <class Law, bool Record, bool Rolling>
+template <class Law, bool Record, bool Rolling, bool PerPair>
 void Engine::pair_pass(const Law& law) {
   const PairArrays arrays = pair_arrays(law);
   const std::uint32_t* row_offset = lists_.offset.data();
@@ -123,7 +129,7 @@ void Engine::pair_pass(const Law& law) {
         Vec3* __restrict force_e = a.force_e;
         Vec3* __restrict ptorque_e = a.ptorque_e;
         Touch* __restrict touching = a.touching;
-        const PairConstants& pc = a.pc;
+        const PairConstants& pc_class = a.pc;
         const V3 g = a.g;
         const double dt = a.dt, c = a.c;
         const V3 xi_pos = v3(pos[i]), vi = v3(vel[i]), wi = v3(omega[i]);
@@ -174,6 +180,9 @@ void Engine::pair_pass(const Law& law) {
             const V3& nrm = kin.n;
             const double arm_i = kin.arm_i, arm_j = kin.arm_j;
             V3 xi = v3(xi_e[e]);
+            PairConstants own;
+            if constexpr (PerPair) own = pair_of_grains(law, ri, mass[i], radius[j], mass[j]);
+            const PairConstants& pc = PerPair ? own : pc_class;
             const ContactForceT<double> cf = contact_force<Law>(pc, kin.delta, nrm, kin.v_rel, dt, xi);
             store(xi_e[e], xi);
             const V3 nxt = cross(nrm, cf.f_tangential);
@@ -213,11 +222,12 @@ void Engine::pair_pass(const Law& law) {
 // Pass 2, per grain in a fixed order (parallel over grains): the pairs that
 // name it as partner (-force and the torque the pair pass left for it), then
 // its wall contacts.
-template <class Law, bool Record, bool Rolling, bool Sparse>
+template <class Law, bool Record, bool Rolling, bool PerPair, bool Sparse>
 auto Engine::gather_body(const Law& law, double kick_h) {
   const double dt = s_.dt_s;
   const double* __restrict inv_mass = p_.inv_mass.data();
-  const PairConstants pc = law.wall;
+  const double* __restrict mass = p_.mass.data();
+  const PairConstants pc_class = law.wall;
   const Vec3* __restrict pos = p_.pos.data();
   Vec3* __restrict vel = p_.vel.data();  // written by the closing half kick
   Vec3* __restrict omega = p_.omega.data();
@@ -274,6 +284,9 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       const double arm = ri - 0.5 * delta;
       const V3 v_rel = vi - arm * cross(wi, nrm);
       V3 xi = v3(wall_xi[e]);
+      PairConstants own;
+      if constexpr (PerPair) own = pair_with_wall(law, ri, mass[i]);
+      const PairConstants& pc = PerPair ? own : pc_class;
       const ContactForceT<double> cf = contact_force<Law>(pc, delta, nrm, v_rel, dt, xi);
       store(wall_xi[e], xi);
       f += cf.force;
@@ -305,13 +318,13 @@ auto Engine::gather_body(const Law& law, double kick_h) {
   };
 }
 
-template <class Law, bool Record, bool Rolling, bool Sparse>
+template <class Law, bool Record, bool Rolling, bool PerPair, bool Sparse>
 void Engine::gather(const Law& law, double kick_h) {
   const std::uint32_t* rev_offset = lists_.rev_offset.data();
   const std::uint32_t* wall_offset = lists_.wall_offset.data();
   for_each_grain_balanced(
       p_.size(), [&](std::size_t i) { return rev_offset[i] + wall_offset[i] + 2 * i; },
-      gather_body<Law, Record, Rolling, Sparse>(law, kick_h), s_.parallel_min);
+      gather_body<Law, Record, Rolling, PerPair, Sparse>(law, kick_h), s_.parallel_min);
 }
 
 // The common case (Hooke, no rolling resistance, not recording) in one pass
@@ -328,7 +341,7 @@ std::size_t Engine::hooke_fused(const HookeLaw& law, double kick_h) {
   const std::size_t n = p_.size();
   const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   const PairArrays arrays = pair_arrays(law);
-  const auto body = gather_body<HookeLaw, false, false, Sparse>(law, kick_h);
+  const auto body = gather_body<HookeLaw, false, false, false, Sparse>(law, kick_h);
   const std::uint32_t* offset = lists_.offset.data();
   const std::uint32_t* rev_offset = lists_.rev_offset.data();
   const std::uint32_t* rev_entry = lists_.rev_entry.data();

@@ -40,12 +40,15 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
                    double dt_s, const DemParams& p)
     : section_(section),
       point_(p.insert == "point"),
-      r_m_(0.5 * d_m),
+      sizes_(grain_sizes(p, d_m)),
+      r_m_(sizes_.max_radius_m()),
       rho_(rho_kg_m3),
       total_(p.grains),
       v0_(p.insert_speed_m_s),
       dt_s_(dt_s) {
-  const double v_grain = pi * d_m * d_m * d_m / 6.0;
+  // One size: the volume of the diameter d as always; else the distribution's mean.
+  const double v_grain =
+      sizes_.one_size() ? pi * (2 * r_m_) * (2 * r_m_) * (2 * r_m_) / 6.0 : sizes_.mean_volume_m3();
   rate_ = p.rate_grains_s ? *p.rate_grains_s : *p.mass_rate_kg_s / (rho_kg_m3 * v_grain);
   const Vec2 c = section.central_point();
   centre_ = Vec2(p.fill_x_m.value_or(c.x()), p.fill_y_m.value_or(c.y()));
@@ -79,7 +82,7 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
                        " m without overlaps; at most " +
                        num(kSlabPacking * area * h_max / (v_grain * t_max)) + " grains/s");
     }
-    if (h >= d_m && rate_ * t * v_grain <= kSlabPacking * area * h) {
+    if (h >= 2 * r_m_ && rate_ * t * v_grain <= kSlabPacking * area * h) {
       batch_steps_ = k;
       slab_m_ = h;
       break;
@@ -131,19 +134,20 @@ void Inserter::before_step(Engine& e, InsertState& s) const {
   rng.set_state(s.rng);
   for (std::uint64_t n = s.inserted; n < due_total; ++n) {
     bool placed = false;
+    const double r = sizes_.draw(rng);  // one size: no draw, the stream as it always was
     for (int k = 0; k < kTries && !placed; ++k) {
       const Vec2 xy = draw_plan(rng);
       const Vec3 c(xy.x(), xy.y(), rng.uniform(z_top_m_ - slab_m_, z_top_m_));
       if (!allowed(xy)) continue;
       placed = true;
       for (const auto& [q, rq] : near)
-        if ((q - c).squaredNorm() < (rq + r_m_) * (rq + r_m_)) {
+        if ((q - c).squaredNorm() < (rq + r) * (rq + r)) {
           placed = false;
           break;
         }
       if (placed) {
-        e.add_grain(c, Vec3(0, 0, -v0_), r_m_, rho_);
-        near.emplace_back(c, r_m_);
+        e.add_grain(c, Vec3(0, 0, -v0_), r, rho_);
+        near.emplace_back(c, r);
       }
     }
     if (!placed) {

@@ -69,6 +69,13 @@ void validate(const DemParams& p) {
     require(*p.band_height_m > 0, "dem.band_height", *p.band_height_m, "must be positive (m)");
 }
 
+RadiusDistribution grain_sizes(const DemParams& p, double d_m) {
+  if (p.sizes.r_max_m > 0.0 || !p.sizes.radii.empty()) return p.sizes;
+  RadiusDistribution one;
+  one.r_min_m = one.r_max_m = 0.5 * d_m;
+  return one;
+}
+
 double resolve_time_step(const DemParams& p, double t_contact_s) {
   const double limit = t_contact_s / kMinStepsPerContact;
   if (!p.dt_s) return t_contact_s / p.steps_per_contact;

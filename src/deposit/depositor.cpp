@@ -76,19 +76,7 @@ void Depositor::build_walls_to(double z_m) {
   }
 }
 
-double Depositor::draw_radius() {
-  if (params_.radii.empty())
-    return params_.r_min_m == params_.r_max_m ? params_.r_min_m
-                                              : rng_.uniform(params_.r_min_m, params_.r_max_m);
-  double total = 0.0;
-  for (const auto& c : params_.radii) total += c.weight;
-  double u = rng_.uniform() * total;
-  for (const auto& c : params_.radii) {
-    if (u < c.weight) return c.radius_m;
-    u -= c.weight;
-  }
-  return params_.radii.back().radius_m;
-}
+double Depositor::draw_radius() { return params_.draw(rng_); }
 
 std::optional<std::size_t> Depositor::drop_next() {
   const double r = draw_radius();
@@ -171,40 +159,6 @@ void Depositor::place(const Vec3& p, double r, const Contacts& c) {
   pk_.push(p, r, false, c.id, c.n);
   ++stats_.placed;
   stats_.top_m = std::max(stats_.top_m, p.z() + r);
-}
-
-double DepositParams::min_radius_m() const {
-  if (radii.empty()) return r_min_m;
-  double m = radii.front().radius_m;
-  for (const auto& c : radii) m = std::min(m, c.radius_m);
-  return m;
-}
-
-double DepositParams::max_radius_m() const {
-  if (radii.empty()) return r_max_m;
-  double m = radii.front().radius_m;
-  for (const auto& c : radii) m = std::max(m, c.radius_m);
-  return m;
-}
-
-double DepositParams::mean_radius_m() const {
-  if (radii.empty()) return 0.5 * (r_min_m + r_max_m);
-  double w = 0.0, s = 0.0;
-  for (const auto& c : radii) w += c.weight, s += c.weight * c.radius_m;
-  return s / w;
-}
-
-// <4/3 pi r^3>: uniform r in [a, b] gives pi (b^4 - a^4) / (3 (b - a)).
-double DepositParams::mean_volume_m3() const {
-  if (radii.empty()) {
-    const double a = r_min_m, b = r_max_m;
-    return b - a < 1e-15 * b ? 4.0 / 3.0 * pi * a * a * a
-                             : pi * (b * b * b * b - a * a * a * a) / (3.0 * (b - a));
-  }
-  double w = 0.0, s = 0.0;
-  for (const auto& c : radii)
-    w += c.weight, s += c.weight * 4.0 / 3.0 * pi * c.radius_m * c.radius_m * c.radius_m;
-  return s / w;
 }
 
 void validate(const DepositParams& p, const geometry::SiloSection& section) {

@@ -92,6 +92,11 @@ const std::vector<KeyInfo>& known_keys() {
       {"dem.cohesion", "cohesion energy density k_c (Pa, default 0)"},
       {"dem.damping", "global viscous damping rate (1/s, default 0)"},
       {"dem.grains", "number of grains (default 2000)"},
+      {"dem.r_min", "smallest grain radius, uniform distribution (m, default grain_diameter / 2: one size)"},
+      {"dem.r_max", "largest grain radius, uniform distribution (m, default grain_diameter / 2: one size)"},
+      {"dem.radii",
+       "listed distribution \"r1 w1, r2 w2, ...\" (radius m, number weight) instead of r_min/r_max; "
+       "every insertion mode; pair constants per pair"},
       {"dem.insert",
        "lattice (simple cubic in the upper silo, default) | rain (from the top over the section) | point "
        "(from an inlet at fill_x, fill_y: a heap)"},

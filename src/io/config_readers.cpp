@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "silo/common/error.hpp"
 #include "silo/common/text.hpp"
@@ -81,6 +82,38 @@ std::string read_word(const RawConfig& raw, const std::string& key, const std::s
   const std::string t = unquote(v->value);
   if (t.empty()) bad_value(key, *v, "empty value");
   return t;
+}
+
+RadiusDistribution read_radius_distribution(const RawConfig& raw, const std::string& section,
+                                            double r_min_default_m, double r_max_default_m) {
+  const std::string list_key = section + ".radii", min_key = section + ".r_min", max_key = section + ".r_max";
+  RadiusDistribution out;
+  if (!has_key(raw, list_key)) {
+    out.r_min_m = read_double(raw, min_key, r_min_default_m);
+    out.r_max_m = read_double(raw, max_key, std::max(r_max_default_m, out.r_min_m));
+    if (!(out.r_min_m > 0.0)) throw InputError(describe(raw, min_key) + ": must be positive (m)");
+    if (out.r_max_m < out.r_min_m)
+      throw InputError(describe(raw, max_key) + ": below " + describe(raw, min_key));
+    return out;
+  }
+  for (const std::string& k : {min_key, max_key})
+    if (has_key(raw, k)) throw InputError(describe(raw, k) + ": not used together with " + list_key);
+  std::stringstream ss(read_word(raw, list_key, ""));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::istringstream in(item);
+    RadiusClass c;
+    if (!(in >> c.radius_m)) throw InputError(describe(raw, list_key) + ": expected \"r1 w1, r2 w2, ...\"");
+    if (!(in >> c.weight)) c.weight = 1.0;
+    std::string rest;
+    if (in >> rest || !(c.radius_m > 0.0) || !(c.weight > 0.0) || !std::isfinite(c.radius_m) ||
+        !std::isfinite(c.weight))
+      throw InputError(describe(raw, list_key) + ": '" + trim(item) +
+                       "' is not 'radius weight' with both positive");
+    out.radii.push_back(c);
+  }
+  if (out.radii.empty()) throw InputError(describe(raw, list_key) + ": empty list");
+  return out;
 }
 
 }  // namespace silo::io

@@ -40,6 +40,9 @@ dem::DemParams read_dem_params(const Config& c) {
   p.rolling_friction = read_double(raw, "dem.rolling_friction", p.rolling_friction);
   p.damping_1_s = read_double(raw, "dem.damping", p.damping_1_s);
   p.grains = read_uint64(raw, "dem.grains", p.grains);
+  const double r = 0.5 * c.material.grain_diameter_m;
+  if (has_key(raw, "dem.radii") || has_key(raw, "dem.r_min") || has_key(raw, "dem.r_max"))
+    p.sizes = read_radius_distribution(raw, "dem", r, r);
   p.insert = read_word(raw, "dem.insert", p.insert);
   p.lattice_spacing_d = read_double(raw, "dem.lattice_spacing", p.lattice_spacing_d);
   p.rate_grains_s = optional_double(raw, "dem.rate");

@@ -125,9 +125,24 @@ nlohmann::json extended_json(const std::vector<ConfigChange>& changes) {
   return j;
 }
 
-nlohmann::json params_json(const dem::DemParams& p, const dem::SiloEngine& built) {
+// The grain sizes the run drew from (dem.r_min/r_max or dem.radii).
+nlohmann::json sizes_json(const RadiusDistribution& d, bool per_pair) {
+  nlohmann::json j = {{"r_min_m", d.min_radius_m()},
+                      {"r_max_m", d.max_radius_m()},
+                      {"mean_radius_m", d.mean_radius_m()},
+                      {"pair_constants", per_pair ? "per pair" : "one size"}};
+  if (!d.radii.empty()) {
+    j["listed"] = nlohmann::json::array();
+    for (const RadiusClass& c : d.radii)
+      j["listed"].push_back({{"radius_m", c.radius_m}, {"weight", c.weight}});
+  }
+  return j;
+}
+
+nlohmann::json params_json(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built) {
   const auto& setup = built.engine.setup();
   return {{"contact", p.contact},
+          {"sizes", sizes_json(dem::grain_sizes(p, c.material.grain_diameter_m), setup.per_pair_constants)},
           {"youngs_modulus_Pa", p.law.youngs_modulus_Pa},
           {"poisson_ratio", p.law.poisson_ratio},
           {"restitution", p.law.restitution},
@@ -184,7 +199,7 @@ RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEn
   out.validity = fill_validity(r, p, t.balance_error);
 
   nlohmann::json s = summary_header("dem", c, ref);
-  s["dem"] = params_json(p, built);
+  s["dem"] = params_json(c, p, built);
   s["counts"] = {{"grains", n},
                  {"steps", engine.steps()},
                  {"neighbour_builds", engine.lists().builds},

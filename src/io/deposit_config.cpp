@@ -11,28 +11,6 @@ namespace {
 
 constexpr double kMaxGrains = 5e7;  // ~150 bytes per grain: 7.5 GB
 
-// "r1 w1, r2 w2, ..." (radius in m, relative number weight; weight 1 if omitted)
-std::vector<deposit::RadiusClass> parse_radii(const RawConfig& raw) {
-  std::vector<deposit::RadiusClass> out;
-  std::stringstream ss(read_word(raw, "deposit.radii", ""));
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::istringstream in(item);
-    deposit::RadiusClass c;
-    if (!(in >> c.radius_m))
-      throw InputError(describe(raw, "deposit.radii") + ": expected \"r1 w1, r2 w2, ...\"");
-    if (!(in >> c.weight)) c.weight = 1.0;
-    std::string rest;
-    if (in >> rest || !(c.radius_m > 0.0) || !(c.weight > 0.0) || !std::isfinite(c.radius_m) ||
-        !std::isfinite(c.weight))
-      throw InputError(describe(raw, "deposit.radii") + ": '" + item +
-                       "' is not 'radius weight' with both positive");
-    out.push_back(c);
-  }
-  if (out.empty()) throw InputError(describe(raw, "deposit.radii") + ": empty list");
-  return out;
-}
-
 }  // namespace
 
 DepositSetup read_deposit_setup(const Config& c) {
@@ -41,17 +19,7 @@ DepositSetup read_deposit_setup(const Config& c) {
   const double d = c.material.grain_diameter_m;
   DepositSetup s;
   auto& p = s.params;
-  if (has_key(raw, "deposit.radii")) {
-    for (const char* k : {"deposit.r_min", "deposit.r_max"})
-      if (has_key(raw, k)) throw InputError(describe(raw, k) + ": not used together with deposit.radii");
-    p.radii = parse_radii(raw);
-  } else {
-    p.r_min_m = read_double(raw, "deposit.r_min", 0.45 * d);
-    p.r_max_m = read_double(raw, "deposit.r_max", std::max(0.55 * d, p.r_min_m));
-    if (!(p.r_min_m > 0.0)) throw InputError(describe(raw, "deposit.r_min") + ": must be positive (m)");
-    if (p.r_max_m < p.r_min_m)
-      throw InputError(describe(raw, "deposit.r_max") + ": below " + describe(raw, "deposit.r_min"));
-  }
+  static_cast<RadiusDistribution&>(p) = read_radius_distribution(raw, "deposit", 0.45 * d, 0.55 * d);
   if (2.0 * p.max_radius_m() >= section.inscribed_diameter_m())
     throw InputError(describe(raw, has_key(raw, "deposit.radii") ? "deposit.radii" : "deposit.r_max") +
                      ": the largest grain does not fit in the section (d_c = " +

@@ -105,16 +105,29 @@ TEST(Checkpoint, ResumedRunIsBitIdenticalToTheStraightRun) {
   EXPECT_EQ(phases, (std::vector<FillPhase>{FillPhase::settle, FillPhase::average}));
 }
 
-TEST(Checkpoint, ResumeDuringRainIsBitIdentical) {
-  // 150 grains rained in at 1000/s: insertion runs to 0.15 s; the checkpoints
-  // at 5000 and 10,000 steps fall into it (the RNG state and the count must
-  // carry over), the one at 15,000 after it.
+// 150 grains rained in at 1000/s: insertion runs to 0.15 s.
+DemParams rain_params() {
   DemParams p = small_params();
   p.insert = "rain";
   p.rate_grains_s = 1000;
   p.insert_speed_m_s = 0.5;
   p.settle_time_s = 0.17;
   p.max_time_s = 0.18;
+  return p;
+}
+
+TEST(Checkpoint, ResumeDuringRainIsBitIdentical) {
+  // The checkpoints at 5000 and 10,000 steps fall into the insertion (the RNG
+  // state and the count must carry over), the one at 15,000 after it.
+  const auto phases = expect_resume_identical(rain_params(), 5000);
+  EXPECT_EQ(phases.size(), 3u);
+}
+
+TEST(Checkpoint, PolydisperseRainResumesToTheSameBits) {
+  // The rain above with two sizes (2 and 3 mm, equal numbers): the radii are
+  // drawn from the inserter's stream, which the checkpoints carry.
+  DemParams p = rain_params();
+  p.sizes.radii = {{0.002, 1.0}, {0.003, 1.0}};
   const auto phases = expect_resume_identical(p, 5000);
   EXPECT_EQ(phases.size(), 3u);
 }

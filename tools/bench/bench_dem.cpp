@@ -11,12 +11,22 @@
 // 2.7-2.8e6 grain-steps/s on one core of this machine.
 // BM_FallingLattice: the deck's start (lattice spacing 1.08 d, top-aligned,
 // pseudo-random velocities): free fall, nearly contact-free.
+// BM_MixedBed: the cost of mixed sizes (issue 18's size ratio 3 <= 1.5x the
+// one-size step per grain). N grains, radii uniform in [r_max / ratio, r_max]
+// (r_max = 3 mm; ratio 1: one size), dropped from a touching lattice in a
+// 0.1 m square and settled under heavy damping for 0.15 s (at t_c / 15 of
+// the smallest pair: a bed, not a resolved fill), then stepped as a run
+// would be (t_c / 50, no damping). Both beds are made the same way, so the
+// ratio of their costs per grain-step is that of the sizes alone: per-pair
+// constants, and cells sized for the largest grain holding many small ones.
 // Run: build-dem/tools/bench/bench_dem --benchmark_counters_tabular=true
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "silo/dem/filling.hpp"
 #include "silo/geometry/shapes.hpp"
@@ -92,7 +102,51 @@ void BM_FallingLattice(benchmark::State& st) {
       benchmark::Counter(double(grains) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Made once per (grains, ratio) and kept for the repetitions.
+dem::Engine mixed_bed(std::uint64_t grains, double ratio) {
+  static std::map<std::pair<std::uint64_t, double>, std::pair<dem::EngineSetup, dem::Particles>> made_beds;
+  if (const auto it = made_beds.find({grains, ratio}); it != made_beds.end())
+    return dem::Engine(it->second.first, it->second.second);
+  geometry::SiloGeometry g{geometry::make_square(0.1), 0.4};
+  dem::DemParams p = goda_ebert(grains, 1.0, 0.1);
+  p.dt_s.reset();
+  p.sizes.r_max_m = 0.5 * kD;
+  p.sizes.r_min_m = 0.5 * kD / ratio;
+  p.steps_per_contact = 15;  // the bed's making only
+  p.damping_1_s = 30;
+  dem::SiloEngine made = dem::make_silo_engine(g, kD, kRho, p);
+  const auto steps = static_cast<int>(std::lround(0.15 / made.dt_s));
+  for (int k = 0; k < steps; ++k) made.engine.step();
+  p.steps_per_contact = dem::kDefaultStepsPerContact;
+  p.damping_1_s = 0;
+  dem::SiloEngine run = dem::make_silo_engine(g, kD, kRho, p);
+  made_beds[{grains, ratio}] = {run.engine.setup(), made.engine.grains()};
+  return dem::Engine(run.engine.setup(), made.engine.grains());
+}
+
+void BM_MixedBed(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  const auto grains = static_cast<std::uint64_t>(st.range(1));
+  dem::Engine e = mixed_bed(grains, double(st.range(2)) / 10.0);
+  for (int s = 0; s < 200; ++s) e.step();
+  for (auto _ : st) e.step();
+  st.counters["grain_steps_per_s"] =
+      benchmark::Counter(double(grains) * double(st.iterations()), benchmark::Counter::kIsRate);
+  e.step(true);
+  double c = 0;
+  for (auto k : e.record().contacts) c += k;
+  st.counters["contacts_per_grain"] = c / double(grains);
+  st.counters["entries_per_grain"] = double(e.lists().partner.size()) / double(grains);
+}
+
 BENCHMARK(BM_SettledBed)->Args({1, 20000})->Args({2, 20000})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MixedBed)
+    ->Args({1, 5000, 10})
+    ->Args({1, 5000, 30})
+    ->Args({2, 5000, 10})
+    ->Args({2, 5000, 30})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_FallingLattice)
     ->Args({1, 20000})
     ->Args({2, 20000})

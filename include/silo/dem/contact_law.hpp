@@ -34,7 +34,20 @@ struct LawInputs {
   double cohesion_Pa = 0.0;                  // cohesion energy density k_c (SJKR-like), >= 0
 };
 
-// Constants of one pair class, derived once.
+// What the constants of a pair need besides its r* and m*: the material's
+// combinations, derived once from LawInputs (law_factors).
+struct LawFactors {
+  double y_star_Pa = 0.0;   // Y* = E / (2 (1 - nu^2))
+  double g_star_Pa = 0.0;   // G* = E / (4 (2 - nu)(1 + nu))
+  double v_c2 = 0.0;        // v_c^2, m^2/s^2
+  bool elastic = false;     // e = 1: no damping
+  double hooke_damp = 0.0;  // 1 + (pi / ln e)^2
+  double hertz_damp = 0.0;  // -2 sqrt(5/6) beta, beta = ln e / sqrt(ln^2 e + pi^2)
+  double cohesion_Pa = 0.0;
+};
+LawFactors law_factors(const LawInputs& in);
+
+// Constants of one pair class (or, polydisperse, of one pair).
 struct PairConstants {
   double r_eff_m = 0.0;     // r*
   double m_eff_kg = 0.0;    // m*
@@ -79,8 +92,9 @@ struct HookeLaw {
     return {p.k_n * delta, 0.5 * p.k_n * delta * delta, splat<S>(p.gamma_n), splat<S>(p.k_t),
             splat<S>(p.gamma_t)};
   }
-  // The stiffness fields of a pair class from its r*, m*, mu (contact_law.cpp).
-  static PairConstants constants(const LawInputs& in, PairConstants p);
+  LawFactors factors;  // for the constants of any pair (polydisperse runs)
+  // The stiffness fields of a pair from its r*, m*, mu (contact_law.cpp).
+  static PairConstants constants(const LawFactors& f, PairConstants p);
   static double contact_time_s(const PairConstants& p, const LawInputs& in);
 };
 
@@ -105,8 +119,9 @@ struct HertzLaw {
     const S k_n = p.k_n * s;
     return {k_n * delta, 0.4 * k_n * delta * delta, p.gamma_n * q, p.k_t * s, p.gamma_t * q};
   }
-  // The stiffness fields of a pair class from its r*, m*, mu (contact_law.cpp).
-  static PairConstants constants(const LawInputs& in, PairConstants p);
+  LawFactors factors;  // for the constants of any pair (polydisperse runs)
+  // The stiffness fields of a pair from its r*, m*, mu (contact_law.cpp).
+  static PairConstants constants(const LawFactors& f, PairConstants p);
   static double contact_time_s(const PairConstants& p, const LawInputs& in);
 };
 
@@ -124,6 +139,25 @@ struct ContactLawInfo {
 };
 const std::vector<ContactLawInfo>& contact_laws();
 std::string contact_law_keywords();  // "hooke|hertz"
+
+// The constants of the pair of grains (r_i, m_i) and (r_j, m_j), or of grain i
+// and a wall (pair_with_wall: r* = r_i, m* = m_i): the class's mu and mu_roll,
+// r* = r_i r_j / (r_i + r_j), m* likewise, through the law's own formulas.
+// Polydisperse runs evaluate them per contact, as LIGGGHTS does.
+template <class Law>
+PairConstants pair_of_grains(const Law& law, double r_i, double m_i, double r_j, double m_j) {
+  PairConstants p = law.grain;
+  p.r_eff_m = r_i * r_j / (r_i + r_j);
+  p.m_eff_kg = m_i * m_j / (m_i + m_j);
+  return Law::constants(law.factors, p);
+}
+template <class Law>
+PairConstants pair_with_wall(const Law& law, double r_i, double m_i) {
+  PairConstants p = law.wall;
+  p.r_eff_m = r_i;
+  p.m_eff_kg = m_i;
+  return Law::constants(law.factors, p);
+}
 
 // Builds a law by keyword; `grain` / `wall` carry r*, m*, mu of each pair
 // class (the stiffness fields are filled in). Throws InputError naming

@@ -45,6 +45,9 @@ struct EngineSetup {
   double max_radius_m = 0.0;
   std::size_t grid_grains = 0;
   std::ptrdiff_t parallel_min = kParallelMin;  // loops over fewer grains run serially (tests lower it)
+  // Polydisperse grains: every contact's constants from its own r* and m*
+  // (pair_of_grains, pair_with_wall), not the law's two pair classes.
+  bool per_pair_constants = false;
   // Tests: the scalar pair pass at every step, to check the 2-lane Hooke
   // pass (hooke_pairs.cpp) against it bit for bit.
   bool scalar_pairs = false;
@@ -135,17 +138,18 @@ class Engine {
   // gather, grain by grain, as soon as its force is final (one pass over the
   // grains less; the operations of a separate kick pass, so the same bits).
   void compute_forces(bool record, double kick_h = 0.0);
-  // The force stage (forces.cpp); Rolling: rolling resistance on (either class).
-  template <class Law, bool Record, bool Rolling>
+  // The force stage (forces.cpp); Rolling: rolling resistance on (either
+  // class); PerPair: EngineSetup::per_pair_constants.
+  template <class Law, bool Record, bool Rolling, bool PerPair>
   void forces(const Law& law, double kick_h);
   template <class Law>
   PairArrays pair_arrays(const Law& law);
-  template <class Law, bool Record, bool Rolling>
+  template <class Law, bool Record, bool Rolling, bool PerPair>
   void pair_pass(const Law& law);
   // Sparse: skip the entries that do not touch by a test (few contacts).
-  template <class Law, bool Record, bool Rolling, bool Sparse = false>
+  template <class Law, bool Record, bool Rolling, bool PerPair, bool Sparse = false>
   void gather(const Law& law, double kick_h);
-  template <class Law, bool Record, bool Rolling, bool Sparse>
+  template <class Law, bool Record, bool Rolling, bool PerPair, bool Sparse>
   auto gather_body(const Law& law, double kick_h);  // the gather of one grain (forces.cpp)
   template <bool Sparse>
   std::size_t hooke_fused(const HookeLaw& law, double kick_h);

@@ -69,9 +69,10 @@ class Inserter {
 
   geometry::SiloSection section_;
   bool point_ = false;
+  RadiusDistribution sizes_;
   Vec2 centre_{0, 0};
   double inlet_r_m_ = 0.0;
-  double r_m_ = 0.0, rho_ = 0.0;
+  double r_m_ = 0.0, rho_ = 0.0;           // the largest radius (clearances), the density
   double rate_ = 0.0;                      // grains/s
   double area_m2_ = 0.0, grain_kg_ = 0.0;  // insertion region's area, one grain's mass
   std::uint64_t total_ = 0;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "silo/common/radii.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/dem/contact_law.hpp"
 
@@ -27,6 +28,12 @@ struct DemParams {
   double rolling_friction = 0.0;  // rolling resistance mu_r (contact_law.hpp), grain-grain and grain-wall
   double damping_1_s = 0.0;       // global viscous damping rate c (1/s)
   std::uint64_t grains = 2000;
+  // Grain sizes (dem.r_min/r_max or dem.radii, common/radii.hpp); unset
+  // (r_max_m = 0, no list): one size, half the material's grain diameter.
+  // The material's diameter d stays the length unit of the d-relative keys
+  // (lattice spacing, skin, bands, the inlet).
+  RadiusDistribution sizes;
+  std::uint64_t seed = 1;  // the lattice's radii (rain and point draw theirs from the inserter's stream)
   std::string insert = "lattice";   // lattice | rain (over the section) | point (an inlet: a heap)
   double lattice_spacing_d = 1.08;  // simple-cubic spacing in grain diameters
   double initial_speed_m_s = 0.1;   // amplitude of the pseudo-random initial velocity components
@@ -59,6 +66,9 @@ struct DemParams {
 
 // Throws InputError naming the dem.* key, the value and the limit.
 void validate(const DemParams& p);
+
+// The grain sizes of a run: p.sizes, or one size d_m / 2 when unset.
+RadiusDistribution grain_sizes(const DemParams& p, double d_m);
 
 // The time step to use: dt_s, or t_contact / steps_per_contact. Throws InputError
 //   "dem.dt = 2e-4 s exceeds t_contact/15 = 1.72e-5 s (t_contact = 2.57e-4 s)".

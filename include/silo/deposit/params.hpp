@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "silo/common/radii.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/geometry/silo_section.hpp"
 
@@ -16,29 +17,18 @@ namespace silo::deposit {
 enum class Fill { rain, point };           // uniform over the section | point inlet
 enum class WallModel { spheres, planes };  // fixed wall spheres | the exact wall planes
 
-struct RadiusClass {
-  double radius_m = 0.0;
-  double weight = 1.0;  // relative number frequency
-};
+using silo::RadiusClass;
 
-struct DepositParams {
+// The radii (common/radii.hpp: uniform in [r_min_m, r_max_m], or the listed
+// `radii`) are the distribution's members.
+struct DepositParams : RadiusDistribution {
   std::int64_t grains = 0;  // grains dropped (attempts); the run may stop earlier at fill_height_m
   Fill fill = Fill::rain;
   Vec2 fill_point{0.0, 0.0};  // point inlet, m (fill = point)
-  // Radii uniform in [r_min_m, r_max_m] (equal when r_min_m == r_max_m), unless
-  // `radii` lists a discrete distribution (then r_min/r_max are ignored).
-  double r_min_m = 0.0;
-  double r_max_m = 0.0;
-  std::vector<RadiusClass> radii;
   WallModel wall = WallModel::spheres;
   bool friction = false;  // back-propagation with the seed's friction rule
   double fill_height_m = std::numeric_limits<double>::infinity();  // stop when the packing top reaches it
   int max_roll_steps = 200;  // bound on fall/roll stages per grain; beyond it the grain fails
-
-  double min_radius_m() const;
-  double max_radius_m() const;
-  double mean_radius_m() const;   // number mean
-  double mean_volume_m3() const;  // number mean of 4/3 pi r^3
 };
 
 // Throws InputError naming the field: grains > 0, 0 < r_min <= r_max,

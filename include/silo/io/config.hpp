@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "silo/common/radii.hpp"
 #include "silo/geometry/shapes.hpp"
 #include "silo/geometry/silo_geometry.hpp"
 #include "silo/io/raw_config.hpp"
@@ -51,6 +52,13 @@ std::string read_word(const RawConfig& raw, const std::string& key, const std::s
 bool has_key(const RawConfig& raw, const std::string& key);
 // "key = value (origin)" for messages about a value that parsed but is out of range.
 std::string describe(const RawConfig& raw, const std::string& key);
+// The grain sizes of `section` ("deposit", "dem"): `<section>.radii` (a listed
+// distribution "r1 w1, r2 w2, ...", radius m and number weight, weight 1 if
+// omitted), or `<section>.r_min` / `.r_max` (uniform; absent: the defaults).
+// Refuses both forms together, non-positive or non-finite entries and
+// r_max < r_min, naming the key, the value and its origin.
+RadiusDistribution read_radius_distribution(const RawConfig& raw, const std::string& section,
+                                            double r_min_default_m, double r_max_default_m);
 
 // The CA and the deposition model fill the prismatic part over a flat floor
 // only (DESIGN §1): a silo with a hopper is refused with exit 2, naming the
