@@ -9,7 +9,8 @@ namespace silo::cli {
 EnergyLog::EnergyLog(const dem::Energies& start) {
   text_ =
       "t_s,step,kinetic_J,potential_J,elastic_J,dissipated_normal_J,dissipated_tangential_J,"
-      "dissipated_damping_J,inserted_J,removed_J,balance_error_J,unbalanced_ratio,kinetic_ratio\n";
+      "dissipated_damping_J,dissipated_J,inserted_J,removed_J,balance_error_J,unbalanced_ratio,kinetic_"
+      "ratio\n";
   row(0.0, 0, start, 0.0, 0.0);
 }
 
@@ -17,8 +18,9 @@ void EnergyLog::row(double t, std::uint64_t step, const dem::Energies& e, double
   last_error_ = e.balance_error_J();
   last_inserted_ = e.inserted_J;
   text_ += io::format_double(t) + ',' + std::to_string(step);
-  for (double v : {e.kinetic_J, e.potential_J, e.elastic_J, e.dissipated_normal_J, e.dissipated_tangential_J,
-                   e.dissipated_damping_J, e.inserted_J, e.removed_J, last_error_, unb, kin})
+  for (double v :
+       {e.kinetic_J, e.potential_J, e.elastic_J, e.dissipated_normal_J, e.dissipated_tangential_J,
+        e.dissipated_damping_J, e.dissipated_J(), e.inserted_J, e.removed_J, last_error_, unb, kin})
     text_ += ',' + io::format_double(v);
   text_ += '\n';
 }

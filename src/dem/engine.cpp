@@ -50,6 +50,7 @@ std::size_t Engine::remove_below(double z_m) {
     removed_dissipation_J_[0] += p_.diss_normal[i];
     removed_dissipation_J_[1] += p_.diss_tangential[i];
     removed_dissipation_J_[2] += p_.diss_damping[i];
+    removed_dissipation_J_[3] += p_.work[i];
   }
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min, remove);
   max_disp2_ = 0.0;
@@ -85,14 +86,21 @@ void Engine::kick_drift() {
   const Vec3* __restrict torque = p_.torque.data();
   const double* __restrict inv_mass = p_.inv_mass.data();
   const double* __restrict inv_inertia = p_.inv_inertia.data();
+  const double* __restrict mass = p_.mass.data();
+  double* __restrict work = p_.work.data();
+  const V3 g = v3(s_.gravity);
   const Vec3* __restrict built = lists_.pos_at_build.data();
   double m2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : m2) if (sn >= s_.parallel_min)
   for (std::ptrdiff_t si = 0; si < sn; ++si) {
     const auto i = static_cast<std::size_t>(si);
-    const V3 v = v3(vel[i]) + h * inv_mass[i] * v3(force[i]);
+    const V3 f = v3(force[i]), t = v3(torque[i]);
+    const V3 v = v3(vel[i]) + h * inv_mass[i] * f;
+    const V3 w = v3(omega[i]) + h * inv_inertia[i] * t;
     store(vel[i], v);
-    store(omega[i], v3(omega[i]) + h * inv_inertia[i] * v3(torque[i]));
+    store(omega[i], w);
+    // F_n's half of the step's trapezoid work (the gather adds F_n+1's).
+    work[i] += h * (dot(f - mass[i] * g, v) + dot(t, w));
     const V3 x = v3(pos[i]) + dt * v;
     store(pos[i], x);
     if (track) m2 = std::max(m2, squared_norm(x - v3(built[i])));
@@ -116,6 +124,7 @@ Energies Engine::energies() const {
     e.dissipated_normal_J += p_.diss_normal[i];
     e.dissipated_tangential_J += p_.diss_tangential[i];
     e.dissipated_damping_J += p_.diss_damping[i];
+    e.work_J += p_.work[i];
     if (i < rec_.elastic_J.size()) e.elastic_J += rec_.elastic_J[i];
   }
   e.inserted_J = inserted_J_;
@@ -123,6 +132,7 @@ Energies Engine::energies() const {
   e.dissipated_normal_J += removed_dissipation_J_[0];
   e.dissipated_tangential_J += removed_dissipation_J_[1];
   e.dissipated_damping_J += removed_dissipation_J_[2];
+  e.work_J += removed_dissipation_J_[3];
   return e;
 }
 

@@ -17,7 +17,7 @@
 namespace silo::dem {
 namespace {
 
-constexpr std::uint32_t kStateTag = 0x454e4733;  // "ENG3": per-entry touching flags
+constexpr std::uint32_t kStateTag = 0x454e4734;  // "ENG4": per-grain work (ENG3: per-entry touching flags)
 
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {

@@ -5,13 +5,14 @@
 namespace silo::dem {
 namespace {
 
-constexpr std::uint32_t kFillTag = 0x46494c33;  // "FIL3" (FIL2: before the discharge loads)
+constexpr std::uint32_t kFillTag =
+    0x46494c34;  // "FIL4" (FIL3: before the work ledger, FIL2: the discharge loads)
 
 // Every field, in one order shared by save and load.
 template <class E, class F>
 void energy_fields(E& e, F&& f) {
   f(e.kinetic_J), f(e.potential_J), f(e.elastic_J), f(e.dissipated_normal_J), f(e.dissipated_tangential_J);
-  f(e.dissipated_damping_J), f(e.inserted_J);
+  f(e.dissipated_damping_J), f(e.work_J), f(e.inserted_J);
 }
 
 template <class S, class F>

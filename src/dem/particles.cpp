@@ -27,6 +27,7 @@ void Particles::add(const Vec3& x, const Vec3& v, double r, double rho) {
   diss_normal.push_back(0.0);
   diss_tangential.push_back(0.0);
   diss_damping.push_back(0.0);
+  work.push_back(0.0);
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& new_to_old) {

@@ -3,7 +3,9 @@
 // corners, a settled column's load balance, and determinism.
 
 #include <gtest/gtest.h>
+
 #include <omp.h>
+#include <cstdio>
 
 #include <cmath>
 #include <cstring>
@@ -79,6 +81,50 @@ TEST(Engine, UndampedBounceHasBoundedEnergyError) {
     EXPECT_LT(std::abs(e50[i]), 2e-3) << "bounce " << i;
     EXPECT_LT(std::abs(e100[i]), 1e-4) << "bounce " << i;
   }
+}
+
+// A grain dropped obliquely, spinning, onto one resting on the floor (Hooke,
+// e = 0.5, mu = 0.5: dashpots, sliding and rolling contacts with both the
+// grain and the floor) for 0.06 s, every step recorded: the largest
+// |balance error| and |channels' error| over the run, relative to the
+// inserted energy.
+std::pair<double, double> ledger_errors(double steps_per_contact) {
+  EngineSetup s = test::free_space(test::law("hooke", 0.5, 0.5), 0.5, steps_per_contact);
+  s.walls.floor = true;
+  s.gravity = Vec3(0, 0, -gravity_m_s2);
+  Particles p;
+  p.add(Vec3(0, 0, kRadius), Vec3::Zero(), kRadius, kDensity);
+  p.add(Vec3(0.4 * kRadius, 0.1 * kRadius, 4 * kRadius), Vec3(0.2, -0.1, -0.5), kRadius, kDensity);
+  p.omega[1] = Vec3(30, -20, 10);
+  Engine e(s, std::move(p));
+  double balance = 0, channels = 0;
+  while (e.time_s() < 0.06) {
+    e.step(true);
+    const Energies en = e.energies();
+    balance = std::max(balance, std::abs(en.balance_error_J()) / en.inserted_J);
+    channels = std::max(channels, std::abs(en.channels_error_J()) / en.inserted_J);
+  }
+  return {balance, channels};
+}
+
+TEST(Engine, EnergyLedgerIsSecondOrderInDt) {
+  // The total dissipation from the trapezoid work of the forces: the ledger
+  // closes to second order (halving dt divides its error by ~4; 3..5 allows
+  // the contacts' onsets falling at other phases of a step) and within 1 % of
+  // the inserted energy at the default t_c/50. The per-channel split (each
+  // contact's dashpot and sliding at the mid-step velocity) is first order:
+  // halving dt about halves its error.
+  const auto [b50, c50] = ledger_errors(50);
+  const auto [b100, c100] = ledger_errors(100);
+  EXPECT_LT(b50, 0.01);
+  EXPECT_GT(b50 / b100, 3.0);
+  EXPECT_LT(b50 / b100, 5.0);
+  EXPECT_GT(c50 / c100, 1.5);
+  EXPECT_LT(c50 / c100, 2.6);
+  RecordProperty("balance_50", std::to_string(b50));
+  RecordProperty("channels_50", std::to_string(c50));
+  std::printf("ledger error max |balance| %.3g (t_c/50) %.3g (t_c/100); channels %.3g %.3g\n", b50, b100, c50,
+              c100);
 }
 
 TEST(Walls, FaceEdgeAndCornerContacts) {

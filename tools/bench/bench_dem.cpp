@@ -14,7 +14,7 @@
 // BM_MixedBed: the cost of mixed sizes (issue 18's size ratio 3 <= 1.5x the
 // one-size step per grain). N grains, radii uniform in [r_max / ratio, r_max]
 // (r_max = 3 mm; ratio 1: one size), dropped from a touching lattice in a
-// 0.1 m square and settled under heavy damping for 0.15 s (at t_c / 15 of
+// 0.1 m square and settled under heavy damping for 0.3 s (at t_c / 15 of
 // the smallest pair: a bed, not a resolved fill), then stepped as a run
 // would be (t_c / 50, no damping). Both beds are made the same way, so the
 // ratio of their costs per grain-step is that of the sizes alone: per-pair
@@ -68,8 +68,9 @@ dem::Particles fcc_bed(const geometry::SiloSection& sec, std::uint64_t grains) {
   return p;
 }
 
-dem::Engine settled_bed(std::uint64_t grains) {
-  geometry::SiloGeometry g{geometry::make_square(27 * kD), 85 * kD};
+// The Goda & Ebert section and height times `scale`.
+dem::Engine settled_bed(std::uint64_t grains, double scale = 1.0) {
+  geometry::SiloGeometry g{geometry::make_square(27 * kD * scale), 85 * kD * scale};
   dem::SiloEngine se = dem::make_silo_engine(g, kD, kRho, goda_ebert(1, 1.08, 0.0));
   dem::Engine e(se.engine.setup(), fcc_bed(g.section, grains));
   for (int s = 0; s < 1000; ++s) e.step();
@@ -92,6 +93,20 @@ void BM_SettledBed(benchmark::State& st) {
   st.counters["bytes_per_grain"] = double(e.memory_bytes()) / double(grains);
 }
 
+// The cost per grain-step against the bed's size (issue 18: flat within 25 %
+// from 5,000 to 200,000 grains): the settled FCC bed in the Goda & Ebert silo
+// scaled by (N / 20,000)^(1/3), so every bed has its aspect.
+void BM_SettledBedSize(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  const auto grains = static_cast<std::uint64_t>(st.range(1));
+  dem::Engine e = settled_bed(grains, std::cbrt(double(grains) / 20000.0));
+  for (auto _ : st) e.step();
+  st.counters["grain_steps_per_s"] =
+      benchmark::Counter(double(grains) * double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["list_builds"] = double(e.lists().builds);
+  st.counters["bytes_per_grain"] = double(e.memory_bytes()) / double(grains);
+}
+
 void BM_FallingLattice(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   const auto grains = static_cast<std::uint64_t>(st.range(1));
@@ -107,7 +122,10 @@ dem::Engine mixed_bed(std::uint64_t grains, double ratio) {
   static std::map<std::pair<std::uint64_t, double>, std::pair<dem::EngineSetup, dem::Particles>> made_beds;
   if (const auto it = made_beds.find({grains, ratio}); it != made_beds.end())
     return dem::Engine(it->second.first, it->second.second);
-  geometry::SiloGeometry g{geometry::make_square(0.1), 0.4};
+  // The lattice fills the silo from its top down: a silo just taller than
+  // the lattice, so the grains land at once.
+  const double layer = std::floor(0.1 / kD) * std::floor(0.1 / kD);
+  geometry::SiloGeometry g{geometry::make_square(0.1), (std::ceil(double(grains) / layer) + 1.5) * kD};
   dem::DemParams p = goda_ebert(grains, 1.0, 0.1);
   p.dt_s.reset();
   p.sizes.r_max_m = 0.5 * kD;
@@ -115,7 +133,7 @@ dem::Engine mixed_bed(std::uint64_t grains, double ratio) {
   p.steps_per_contact = 15;  // the bed's making only
   p.damping_1_s = 30;
   dem::SiloEngine made = dem::make_silo_engine(g, kD, kRho, p);
-  const auto steps = static_cast<int>(std::lround(0.15 / made.dt_s));
+  const auto steps = static_cast<int>(std::lround(0.3 / made.dt_s));
   for (int k = 0; k < steps; ++k) made.engine.step();
   p.steps_per_contact = dem::kDefaultStepsPerContact;
   p.damping_1_s = 0;
@@ -140,6 +158,17 @@ void BM_MixedBed(benchmark::State& st) {
 }
 
 BENCHMARK(BM_SettledBed)->Args({1, 20000})->Args({2, 20000})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SettledBedSize)
+    ->Args({1, 5000})
+    ->Args({1, 20000})
+    ->Args({1, 80000})
+    ->Args({1, 200000})
+    ->Args({2, 5000})
+    ->Args({2, 20000})
+    ->Args({2, 80000})
+    ->Args({2, 200000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_MixedBed)
     ->Args({1, 5000, 10})
     ->Args({1, 5000, 30})

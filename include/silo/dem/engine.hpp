@@ -67,6 +67,14 @@ template <class R, class F>
 requires std::same_as<std::remove_const_t<R>, GrainRecord>
 void for_each_array(R& r, F&& f) { f(r.moment), f(r.elastic_J), f(r.contact_force_N), f(r.contacts); }
 
+// The energy ledger. Velocity Verlet changes a grain's kinetic energy over a
+// step by exactly the trapezoid work (F_n + F_n+1)/2 . dx of its forces, up to
+// dt^2/8 (|F_n+1|^2 - |F_n|^2)/m, a term that telescopes over the run. So the
+// work of every force but gravity, booked that way per grain (`work_J`),
+// gives the total dissipation -work_J - elastic_J to second order in dt;
+// the per-channel split (each contact's dashpot and sliding at the mid-step
+// velocity) is first order, and the channels' sum differs from the total by
+// O(dt) (`channels_error_J`).
 struct Energies {
   double kinetic_J = 0.0;    // translational + rotational
   double potential_J = 0.0;  // -m g . x (z = 0 at the floor)
@@ -74,15 +82,17 @@ struct Energies {
   double dissipated_normal_J = 0.0;
   double dissipated_tangential_J = 0.0;
   double dissipated_damping_J = 0.0;
+  double work_J = 0.0;  // of every force but gravity, removed grains included
   // Kinetic + potential energy the grains brought with them when they were
   // created (at t = 0, or when rain inserted them): what the rest must add up to.
   double inserted_J = 0.0;
   // Kinetic + potential energy of the grains removed (discharged) when they left.
   double removed_J = 0.0;
-  double total() const {
-    return kinetic_J + potential_J + elastic_J + dissipated_normal_J + dissipated_tangential_J +
-           dissipated_damping_J;
+  double dissipated_J() const { return -work_J - elastic_J; }
+  double channels_error_J() const {
+    return dissipated_normal_J + dissipated_tangential_J + dissipated_damping_J - dissipated_J();
   }
+  double total() const { return kinetic_J + potential_J + elastic_J + dissipated_J(); }
   double balance_error_J() const { return total() + removed_J - inserted_J; }
 };
 
@@ -167,7 +177,8 @@ class Engine {
   double inserted_J_ = 0.0;  // see Energies::inserted_J
   double removed_J_ = 0.0;   // see Energies::removed_J
   double removed_kg_ = 0.0;
-  std::array<double, 3> removed_dissipation_J_{0, 0, 0};  // normal, tangential, damping of removed grains
+  // Of the removed grains: dissipated normal, tangential, damping; work.
+  std::array<double, 4> removed_dissipation_J_{0, 0, 0, 0};
 };
 
 }  // namespace silo::dem

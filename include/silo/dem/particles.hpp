@@ -103,6 +103,10 @@ struct Particles {
   std::vector<double> diss_normal;      // normal dashpots
   std::vector<double> diss_tangential;  // tangential dashpots and Coulomb sliding
   std::vector<double> diss_damping;     // global viscous damping
+  // Work done on the grain so far by every force but gravity (contacts, walls,
+  // damping, their torques), J, by the trapezoid rule of the Verlet step
+  // (Engine::energies: the ledger's second-order total).
+  std::vector<double> work;
 
   std::size_t size() const { return pos.size(); }
 
@@ -120,7 +124,7 @@ template <class P, class F>
 requires std::same_as<std::remove_const_t<P>, Particles>
 void for_each_array(P& p, F&& f) {
   f(p.pos), f(p.vel), f(p.omega), f(p.force), f(p.torque), f(p.radius), f(p.mass), f(p.inv_mass);
-  f(p.inv_inertia), f(p.id), f(p.diss_normal), f(p.diss_tangential), f(p.diss_damping);
+  f(p.inv_inertia), f(p.id), f(p.diss_normal), f(p.diss_tangential), f(p.diss_damping), f(p.work);
 }
 
 }  // namespace silo::dem
