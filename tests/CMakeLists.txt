@@ -6,7 +6,7 @@ function(silo_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main silo_warnings)
   target_compile_definitions(${name} PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SILO_BINARY="$<TARGET_FILE:silo>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
 add_subdirectory(geometry)

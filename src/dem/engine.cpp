@@ -22,6 +22,20 @@ Engine::Engine(EngineSetup setup, Particles grains) : s_(std::move(setup)), p_(s
   for (std::size_t i = 0; i < p_.size(); ++i) inserted_J_ += mechanical_energy(i);
   update_neighbours();
   compute_forces(false);
+  for (std::size_t i = 0; i < p_.size(); ++i) p_.work[i] = -work_end_term(i);
+}
+
+// The trapezoid work's end terms (engine.hpp) that the kicks' dt F_n . v_n
+// leave out: dt/2 G . (v - dt/2 F/m) (and the rotation's), with G = F - m g
+// the force but gravity and v - dt/2 F/m the half-step velocity beside the
+// state. Booked negative when a grain's first force stage is done, added by
+// energies() for the step just finished.
+double Engine::work_end_term(std::size_t i) const {
+  const double h = 0.5 * s_.dt_s;
+  const Vec3 g_force = p_.force[i] - p_.mass[i] * s_.gravity;
+  const Vec3 v_half = p_.vel[i] - h * p_.inv_mass[i] * p_.force[i];
+  const Vec3 w_half = p_.omega[i] - h * p_.inv_inertia[i] * p_.torque[i];
+  return h * (g_force.dot(v_half) + p_.torque[i].dot(w_half));
 }
 
 double Engine::mechanical_energy(std::size_t i) const {
@@ -33,6 +47,7 @@ void Engine::add_grain(const Vec3& x, const Vec3& v, double r, double rho) {
   if (r > s_.max_radius_m) throw std::logic_error("Engine::add_grain: radius above the grid's max_radius_m");
   p_.add(x, v, r, rho);
   p_.force.back() = p_.mass.back() * s_.gravity;
+  p_.work.back() = -work_end_term(p_.size() - 1);  // 0: gravity alone acts on it
   inserted_J_ += mechanical_energy(p_.size() - 1);
   invalidate();
 }
@@ -50,7 +65,7 @@ std::size_t Engine::remove_below(double z_m) {
     removed_dissipation_J_[0] += p_.diss_normal[i];
     removed_dissipation_J_[1] += p_.diss_tangential[i];
     removed_dissipation_J_[2] += p_.diss_damping[i];
-    removed_dissipation_J_[3] += p_.work[i];
+    removed_dissipation_J_[3] += p_.work[i] + work_end_term(i);
   }
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min, remove);
   max_disp2_ = 0.0;
@@ -94,13 +109,13 @@ void Engine::kick_drift() {
 #pragma omp parallel for schedule(static) reduction(max : m2) if (sn >= s_.parallel_min)
   for (std::ptrdiff_t si = 0; si < sn; ++si) {
     const auto i = static_cast<std::size_t>(si);
-    const V3 f = v3(force[i]), t = v3(torque[i]);
-    const V3 v = v3(vel[i]) + h * inv_mass[i] * f;
-    const V3 w = v3(omega[i]) + h * inv_inertia[i] * t;
+    const V3 f = v3(force[i]), t = v3(torque[i]), v_n = v3(vel[i]), w_n = v3(omega[i]);
+    // The trapezoid work (engine.hpp) regrouped by force: F_n meets the half
+    // steps before and after it, whose mean is the full-step v_n.
+    work[i] += dt * (dot(f - mass[i] * g, v_n) + dot(t, w_n));
+    const V3 v = v_n + h * inv_mass[i] * f;
     store(vel[i], v);
-    store(omega[i], w);
-    // F_n's half of the step's trapezoid work (the gather adds F_n+1's).
-    work[i] += h * (dot(f - mass[i] * g, v) + dot(t, w));
+    store(omega[i], w_n + h * inv_inertia[i] * t);
     const V3 x = v3(pos[i]) + dt * v;
     store(pos[i], x);
     if (track) m2 = std::max(m2, squared_norm(x - v3(built[i])));
@@ -124,7 +139,7 @@ Energies Engine::energies() const {
     e.dissipated_normal_J += p_.diss_normal[i];
     e.dissipated_tangential_J += p_.diss_tangential[i];
     e.dissipated_damping_J += p_.diss_damping[i];
-    e.work_J += p_.work[i];
+    e.work_J += p_.work[i] + work_end_term(i);
     if (i < rec_.elastic_J.size()) e.elastic_J += rec_.elastic_J[i];
   }
   e.inserted_J = inserted_J_;

@@ -227,8 +227,6 @@ auto Engine::gather_body(const Law& law, double kick_h) {
   const double dt = s_.dt_s;
   const double* __restrict inv_mass = p_.inv_mass.data();
   const double* __restrict mass = p_.mass.data();
-  double* __restrict work = p_.work.data();
-  const V3 g = v3(s_.gravity);
   const PairConstants pc_class = law.wall;
   const Vec3* __restrict pos = p_.pos.data();
   Vec3* __restrict vel = p_.vel.data();  // written by the closing half kick
@@ -314,8 +312,6 @@ auto Engine::gather_body(const Law& law, double kick_h) {
     store(force[i], f);
     store(torque[i], t);
     if (kick_h > 0.0) {  // the step's closing half kick (velocity Verlet)
-      // F_n+1's half of the trapezoid work over the step's dx = dt v_half.
-      work[i] += kick_h * (dot(f - mass[i] * g, vi) + dot(t, wi));
       store(vel[i], vi + kick_h * inv_mass[i] * f);
       store(omega[i], wi + kick_h * inv_inertia[i] * t);
     }

@@ -71,7 +71,10 @@ void for_each_array(R& r, F&& f) { f(r.moment), f(r.elastic_J), f(r.contact_forc
 // step by exactly the trapezoid work (F_n + F_n+1)/2 . dx of its forces, up to
 // dt^2/8 (|F_n+1|^2 - |F_n|^2)/m, a term that telescopes over the run. So the
 // work of every force but gravity, booked that way per grain (`work_J`),
-// gives the total dissipation -work_J - elastic_J to second order in dt;
+// gives the total dissipation -work_J - elastic_J to second order in dt.
+// Regrouped by force, the sum is dt (F_n - m g) . v_n per step at the
+// full-step velocity (one product per grain in the first kick) and two end
+// terms (Engine::work_end_term);
 // the per-channel split (each contact's dashpot and sliding at the mid-step
 // velocity) is first order, and the channels' sum differs from the total by
 // O(dt) (`channels_error_J`).
@@ -164,6 +167,7 @@ class Engine {
   template <bool Sparse>
   std::size_t hooke_fused(const HookeLaw& law, double kick_h);
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
+  double work_end_term(std::size_t i) const;      // engine.cpp
 
   EngineSetup s_;
   Particles p_;
