@@ -13,6 +13,7 @@ option(SILO_WERROR "Treat warnings as errors" OFF)
 option(SILO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SILO_BUILD_TESTS "Build the test suite" ON)
 option(SILO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SILO_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; tools/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
@@ -26,11 +27,20 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # at -O2 and above (GCC bug 105329), which would fail -Werror on correct code.
 add_library(silo_warnings INTERFACE)
 target_compile_options(silo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion -Wno-restrict $<$<BOOL:${SILO_WERROR}>:-Werror>)
+  -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  $<$<BOOL:${SILO_WERROR}>:-Werror>)
 if(SILO_SANITIZE)
   target_compile_options(silo_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=all)
   target_link_options(silo_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+# The fuzz build instruments every module for libFuzzer's coverage; the
+# harnesses link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+if(SILO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SILO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(silo_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(src/common)
@@ -49,6 +59,9 @@ if(SILO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(SILO_BUILD_TESTS OR SILO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SILO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

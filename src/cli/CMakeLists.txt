@@ -1,6 +1,7 @@
 # The command line. Boost.Program_options is linked here only (options.cpp).
-add_executable(silo
-  main.cpp
+# Everything but main() is a library, so that the fuzz harnesses (tests/fuzz)
+# call the INI reader and the --set parser as the binary does.
+add_library(silo_cli STATIC
   commands.cpp
   help.cpp
   options.cpp
@@ -13,7 +14,11 @@ add_executable(silo
   cmd_deposit.cpp
   cmd_calibrate.cpp
   cmd_compare.cpp)
-target_link_libraries(silo PRIVATE silo::io silo::calibrate Boost::program_options silo_warnings)
+add_library(silo::cli ALIAS silo_cli)
+target_link_libraries(silo_cli PUBLIC silo::io silo::calibrate PRIVATE Boost::program_options silo_warnings)
+target_include_directories(silo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(silo main.cpp)
+target_link_libraries(silo PRIVATE silo::cli silo_warnings)
 # The binary sits at build/<type>/bin/silo, where README and tools/ expect it.
 set_target_properties(silo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
@@ -25,8 +30,8 @@ set(SILO_SHARE_DIR share/silo)
 foreach(script plot_profile.py compare_report.py)
   configure_file(${PROJECT_SOURCE_DIR}/tools/${script} ${PROJECT_BINARY_DIR}/${SILO_SHARE_DIR}/${script} COPYONLY)
 endforeach()
-target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}"
-  SILO_SHARE_DIR="${SILO_SHARE_DIR}")
+target_compile_definitions(silo PRIVATE SILO_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(silo_cli PRIVATE SILO_SHARE_DIR="${SILO_SHARE_DIR}")
 install(TARGETS silo RUNTIME DESTINATION bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_profile.py ${PROJECT_SOURCE_DIR}/tools/compare_report.py
   DESTINATION ${SILO_SHARE_DIR})

@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "silo/io/ca_config.hpp"
 #include "silo/io/config.hpp"
+#include "silo/io/dem_config.hpp"
+#include "silo/io/deposit_config.hpp"
 
 namespace silo::cli {
 
@@ -60,11 +63,15 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
 // applies --set overrides. Throws InputError.
 io::RawConfig read_raw_config(const CommonOptions& opts);
 
-// read_raw_config + io::build_config; warns of values outside their
-// plausible ranges (io::range_warnings), once per run, whatever --quiet says.
 // One INI file's keys into `raw`, over those already there (origins file:line).
 void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path);
+// The same for the file's text, `file` naming it in origins and messages.
+void merge_config_text(io::RawConfig& raw, const std::string& text, const std::string& file);
+// One --set "section.key=value" into `raw` (origin "--set"). Throws InputError.
+void apply_set(io::RawConfig& raw, const std::string& s);
 
+// read_raw_config + io::build_config; warns of values outside their
+// plausible ranges (io::range_warnings), once per run, whatever --quiet says.
 io::Config load_config(const CommonOptions& opts);
 
 // "silo COMMAND: warning: MESSAGE" on stderr.
@@ -98,6 +105,16 @@ struct CalibrateKeys {
   double band_height_m = 0.0;
 };
 CalibrateKeys read_calibrate_keys(const io::Config& c);
+// Every section the commands read, read as they read it (silo check): a bad
+// value throws InputError naming the key.
+struct Sections {
+  bool has_deposit = false, has_dem = false, has_calibrate = false;
+  io::DepositSetup deposit;
+  io::CaSetup ca;
+  dem::DemParams dem;
+  CalibrateKeys calibrate;
+};
+Sections read_sections(const io::Config& c);
 int run_janssen(const CommonOptions& opts);
 int run_ca(const CommonOptions& opts);
 int run_ensemble(const CommonOptions& opts);

@@ -4,10 +4,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
-#include "silo/io/ca_config.hpp"
 #include "silo/io/config_words.hpp"
-#include "silo/io/dem_config.hpp"
-#include "silo/io/deposit_config.hpp"
 #include "silo/io/references.hpp"
 
 namespace silo::cli {
@@ -19,15 +16,7 @@ bool section_present(const io::Config& c, const char* prefix) {
   return it != c.raw.values.end() && it->first.rfind(prefix, 0) == 0;
 }
 
-// Every section the commands read, read as they read it: a bad value fails
-// the check with exit 2 naming the key.
-struct Sections {
-  bool has_deposit = false, has_dem = false, has_calibrate = false;
-  io::DepositSetup deposit;
-  io::CaSetup ca;
-  dem::DemParams dem;
-  CalibrateKeys calibrate;
-};
+}  // namespace
 
 Sections read_sections(const io::Config& c) {
   Sections r;
@@ -47,6 +36,8 @@ Sections read_sections(const io::Config& c) {
   r.calibrate = read_calibrate_keys(c);
   return r;
 }
+
+namespace {
 
 void print_geometry(const io::Config& c, const io::ReferenceSetup& ref) {
   const auto& s = c.silo.section;

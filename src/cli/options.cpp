@@ -76,7 +76,10 @@ void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path) {
   if (!in) throw InputError("--config " + file + ": cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  merge_config_text(raw, buffer.str(), file);
+}
+
+void merge_config_text(io::RawConfig& raw, const std::string& text, const std::string& file) {
   const auto line_of = scan_lines(text, file);
 
   po::options_description desc;
@@ -96,19 +99,21 @@ void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path) {
   }
 }
 
+void apply_set(io::RawConfig& raw, const std::string& s) {
+  const auto eq = s.find('=');
+  const std::string key = trim(s.substr(0, eq));
+  if (eq == std::string::npos || key.find('.') == std::string::npos)
+    throw InputError("--set '" + s + "': expected section.key=value");
+  raw.set(key, trim(s.substr(eq + 1)), "--set");
+}
+
 io::RawConfig read_raw_config(const CommonOptions& opts) {
   io::RawConfig raw;
   for (const auto& path : opts.config_paths) {
     raw.file += (raw.file.empty() ? "" : " + ") + path.string();
     merge_config_file(raw, path);
   }
-  for (const auto& s : opts.sets) {
-    const auto eq = s.find('=');
-    const std::string key = trim(s.substr(0, eq));
-    if (eq == std::string::npos || key.find('.') == std::string::npos)
-      throw InputError("--set '" + s + "': expected section.key=value");
-    raw.set(key, trim(s.substr(eq + 1)), "--set");
-  }
+  for (const auto& s : opts.sets) apply_set(raw, s);
   return raw;
 }
 

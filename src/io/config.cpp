@@ -183,7 +183,11 @@ geometry::SiloGeometry build_geometry(const RawConfig& raw, std::string& shape) 
   } else if (has_key(raw, "silo.hopper_outlet")) {
     throw InputError(describe(raw, "silo.hopper_outlet") + ": needs silo.hopper_height > 0");
   }
-  geometry::validate(g);
+  try {
+    geometry::validate(g);
+  } catch (const InputError& e) {
+    throw with_origin(raw, e);
+  }
   return g;
 }
 

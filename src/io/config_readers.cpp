@@ -1,9 +1,12 @@
 // Typed readers for RawConfig values. Every failure names the key, the value
 // as written and where it came from, so the user can find it.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "silo/common/error.hpp"
 #include "silo/common/text.hpp"
@@ -32,6 +35,23 @@ std::string describe(const RawConfig& raw, const std::string& key) {
   const RawValue* v = raw.find(key);
   if (!v) return key + " (default)";
   return key + " = " + unquote(v->value) + " (" + v->origin + ")";
+}
+
+InputError with_origin(const RawConfig& raw, const InputError& e) {
+  const std::string msg = e.what();
+  const std::string head = msg.substr(0, msg.find_first_of(" :"));  // "dem.dt", "silo.outlet_x/outlet_y"
+  const auto dot = head.find('.');
+  if (dot == std::string::npos) return e;
+  const bool one_key = head.find('/') == std::string::npos;
+  std::string origins;
+  for (std::size_t start = dot + 1; start <= head.size();) {
+    const std::size_t slash = std::min(head.find('/', start), head.size());
+    const std::string key = head.substr(0, dot + 1) + head.substr(start, slash - start);
+    if (const RawValue* v = raw.find(key))
+      origins += (origins.empty() ? "" : ", ") + (one_key ? v->origin : key + ": " + v->origin);
+    start = slash + 1;
+  }
+  return origins.empty() ? e : InputError(msg + " (" + origins + ")");
 }
 
 double read_double(const RawConfig& raw, const std::string& key, double fallback) {

@@ -15,16 +15,6 @@ std::optional<double> optional_double(const RawConfig& raw, const std::string& k
 
 }  // namespace
 
-InputError with_origin(const RawConfig& raw, const InputError& e) {
-  const std::string msg = e.what();
-  const auto eq = msg.find(" = ");
-  if (msg.rfind("dem.", 0) == 0 && eq != std::string::npos) {
-    const RawValue* v = raw.find(msg.substr(0, eq));
-    if (v) return InputError(msg + " (" + v->origin + ")");
-  }
-  return e;
-}
-
 dem::DemParams read_dem_params(const Config& c) {
   const RawConfig& raw = c.raw;
   dem::DemParams p;

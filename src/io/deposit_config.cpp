@@ -1,9 +1,14 @@
 #include "silo/io/deposit_config.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/config_words.hpp"
 
 namespace silo::io {
@@ -11,29 +16,33 @@ namespace {
 
 constexpr double kMaxGrains = 5e7;  // ~150 bytes per grain: 7.5 GB
 
-// "r1 w1, r2 w2, ..." (radius in m, relative number weight; weight 1 if omitted)
+}  // namespace
+
 std::vector<deposit::RadiusClass> parse_radii(const RawConfig& raw) {
   std::vector<deposit::RadiusClass> out;
   std::stringstream ss(read_word(raw, "deposit.radii", ""));
   std::string item;
   while (std::getline(ss, item, ',')) {
+    // One or two whole numbers: a stream's >> would take "0.002 w" as the
+    // radius with weight 1, and "0.002x" as 0.002.
     std::istringstream in(item);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    if (words.empty()) throw InputError(describe(raw, "deposit.radii") + ": expected \"r1 w1, r2 w2, ...\"");
     deposit::RadiusClass c;
-    if (!(in >> c.radius_m))
-      throw InputError(describe(raw, "deposit.radii") + ": expected \"r1 w1, r2 w2, ...\"");
-    if (!(in >> c.weight)) c.weight = 1.0;
-    std::string rest;
-    if (in >> rest || !(c.radius_m > 0.0) || !(c.weight > 0.0) || !std::isfinite(c.radius_m) ||
-        !std::isfinite(c.weight))
-      throw InputError(describe(raw, "deposit.radii") + ": '" + item +
-                       "' is not 'radius weight' with both positive");
+    const auto number = [](const std::string& w, double& v) {
+      const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+      return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
+    };
+    if (words.size() > 2 || !number(words[0], c.radius_m) ||
+        (words.size() == 2 && !number(words[1], c.weight)) || !(c.radius_m > 0.0) || !(c.weight > 0.0))
+      throw InputError(describe(raw, "deposit.radii") + ": '" + trim(item) +
+                       "' is not 'radius weight' with both positive numbers");
     out.push_back(c);
   }
   if (out.empty()) throw InputError(describe(raw, "deposit.radii") + ": empty list");
   return out;
 }
-
-}  // namespace
 
 DepositSetup read_deposit_setup(const Config& c) {
   const RawConfig& raw = c.raw;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "silo/common/error.hpp"
 #include "silo/geometry/shapes.hpp"
 #include "silo/geometry/silo_geometry.hpp"
 #include "silo/io/raw_config.hpp"
@@ -51,6 +52,11 @@ std::string read_word(const RawConfig& raw, const std::string& key, const std::s
 bool has_key(const RawConfig& raw, const std::string& key);
 // "key = value (origin)" for messages about a value that parsed but is out of range.
 std::string describe(const RawConfig& raw, const std::string& key);
+// The modules below io name their keys and values but not where they came
+// from: "dem.dt = 0.0002 s exceeds ..." or "silo.outlet_x/outlet_y/outlet_size:
+// the circular outlet ...". This appends the origin ("file:line" or "--set")
+// of each key so named that the config gives; `e` unchanged if none.
+InputError with_origin(const RawConfig& raw, const InputError& e);
 
 // The CA and the deposition model fill the prismatic part over a flat floor
 // only (DESIGN §1): a silo with a hopper is refused with exit 2, naming the

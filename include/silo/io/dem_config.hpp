@@ -12,8 +12,4 @@ namespace silo::io {
 
 dem::DemParams read_dem_params(const Config& c);
 
-// The dem core names "dem.key = value: limit"; this appends the value's
-// origin ("file:line" or "--set") when the key came from the config.
-InputError with_origin(const RawConfig& raw, const InputError& e);
-
 }  // namespace silo::io

@@ -22,4 +22,9 @@ struct DepositSetup {
 // fill_height at a solid fraction of 0.6 (refused above 5e7).
 DepositSetup read_deposit_setup(const Config& c);
 
+// deposit.radii, "r1 w1, r2 w2, ..." (radius in m, relative number weight;
+// weight 1 if omitted): each class positive and finite. Throws InputError
+// naming the key, the value and its origin.
+std::vector<deposit::RadiusClass> parse_radii(const RawConfig& raw);
+
 }  // namespace silo::io
