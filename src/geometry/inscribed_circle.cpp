@@ -126,8 +126,10 @@ Circle largest_inscribed_circle(const std::vector<Edge>& edges) {
     twice_area += (e.a.x() - lo.x()) * (e.b.y() - e.a.y()) - (e.a.y() - lo.y()) * (e.b.x() - e.a.x());
   }
   const Vec2 size = hi - lo;
-  const double cell =
-      std::max(std::sqrt(0.5 * std::abs(twice_area) / 4096.0), std::sqrt(size.prod() / 262144.0));
+  // The last term bounds the points along one axis of a sliver far thinner
+  // than wide (a count beyond int, undefined, at an aspect ratio of 1e300).
+  const double cell = std::max({std::sqrt(0.5 * std::abs(twice_area) / 4096.0),
+                                std::sqrt(size.prod() / 262144.0), size.maxCoeff() / 262144.0});
   const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / cell)));
   const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / cell)));
   const double dx = size.x() / nx, dy = size.y() / ny;

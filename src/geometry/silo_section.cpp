@@ -92,9 +92,16 @@ void check_simple(const std::vector<Point>& p, const std::string& what) {
 // All checks of from_vertices() that do not need the orientation. Drops one
 // closing vertex that repeats the first (a common way of writing a polygon).
 void check_vertices(std::vector<Vec2>& v, const std::string& what) {
-  for (std::size_t i = 0; i < v.size(); ++i)
+  // Far beyond any silo, squares and products of coordinates overflow (the
+  // area, distances, the inscribed circle's grid): refused, not computed as inf.
+  constexpr double max_coordinate_m = 1e9;
+  for (std::size_t i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i].x()) || !std::isfinite(v[i].y()))
       throw InputError(what + ": vertex " + std::to_string(i) + " " + point_text(v[i]) + " is not finite");
+    if (std::abs(v[i].x()) > max_coordinate_m || std::abs(v[i].y()) > max_coordinate_m)
+      throw InputError(what + ": vertex " + std::to_string(i) + " " + point_text(v[i]) +
+                       " lies more than 1e9 m from the origin");
+  }
   if (v.size() >= 2 && v.front() == v.back()) v.pop_back();
   const std::size_t n = v.size();
   if (n < 3)
