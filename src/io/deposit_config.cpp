@@ -41,6 +41,11 @@ std::vector<deposit::RadiusClass> parse_radii(const RawConfig& raw) {
     out.push_back(c);
   }
   if (out.empty()) throw InputError(describe(raw, "deposit.radii") + ": empty list");
+  double sum = 0.0;
+  for (const auto& c : out) sum += c.weight;
+  if (!std::isfinite(sum))
+    throw InputError(describe(raw, "deposit.radii") + ": the weights sum to " + number_text(sum) +
+                     "; they are relative, give smaller ones");
   return out;
 }
 
@@ -86,10 +91,11 @@ DepositSetup read_deposit_setup(const Config& c) {
     if (n < 1 || n > kMaxGrains) throw InputError(describe(raw, "deposit.grains") + ": must be in [1, 5e7]");
     p.grains = n;
   } else {
-    if (to_fill > kMaxGrains)
+    // Negated, so that a NaN is refused too; the count is a double for the
+    // message (tiny radii make it beyond any integer type, even inf).
+    if (!(to_fill <= kMaxGrains))
       throw InputError("deposit.grains is required: filling " + describe(raw, "deposit.fill_height") +
-                       " takes about " + std::to_string(static_cast<long long>(to_fill)) +
-                       " grains, above the limit of 5e7");
+                       " takes about " + number_text(to_fill, 3) + " grains, above the limit of 5e7");
     p.grains = static_cast<std::int64_t>(to_fill);
   }
   p.max_roll_steps = read_int(raw, "deposit.max_roll_steps", 200);
