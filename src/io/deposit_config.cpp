@@ -95,6 +95,8 @@ DepositSetup read_deposit_setup(const Config& c) {
     // message (tiny radii make it beyond any integer type, even inf).
     if (!(to_fill <= kMaxGrains))
       throw InputError("deposit.grains is required: filling " + describe(raw, "deposit.fill_height") +
+                       " with grains of " +
+                       describe(raw, has_key(raw, "deposit.radii") ? "deposit.radii" : "deposit.r_min") +
                        " takes about " + number_text(to_fill, 3) + " grains, above the limit of 5e7");
     p.grains = static_cast<std::int64_t>(to_fill);
   }

@@ -108,6 +108,8 @@ std::vector<Row> rows() {
        "deposit.radii = -0.0005", "--set"},
       {"deposit", "radius_too_big", dep + "grains = 10\nradii = \"0.02\"\n", "", "deposit.radii = 0.02",
        "@:12"},
+      {"deposit", "radius_tiny", dep + "radii = \"1e-300\"\n", "", "with grains of deposit.radii = 1e-300",
+       "@:11"},
       {"deposit", "grains_zero", dep + "grains = 0\n", "", "deposit.grains = 0", "@:11"},
       {"deposit", "fill_height", dep + "grains = 10\n", "--set deposit.fill_height=2",
        "deposit.fill_height = 2", "--set"},
