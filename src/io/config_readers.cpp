@@ -1,10 +1,14 @@
 // Typed readers for RawConfig values. Every failure names the key, the value
 // as written and where it came from, so the user can find it.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "silo/common/error.hpp"
 #include "silo/common/text.hpp"
@@ -33,6 +37,23 @@ std::string describe(const RawConfig& raw, const std::string& key) {
   const RawValue* v = raw.find(key);
   if (!v) return key + " (default)";
   return key + " = " + unquote(v->value) + " (" + v->origin + ")";
+}
+
+InputError with_origin(const RawConfig& raw, const InputError& e) {
+  const std::string msg = e.what();
+  const std::string head = msg.substr(0, msg.find_first_of(" :"));  // "dem.dt", "silo.outlet_x/outlet_y"
+  const auto dot = head.find('.');
+  if (dot == std::string::npos) return e;
+  const bool one_key = head.find('/') == std::string::npos;
+  std::string origins;
+  for (std::size_t start = dot + 1; start <= head.size();) {
+    const std::size_t slash = std::min(head.find('/', start), head.size());
+    const std::string key = head.substr(0, dot + 1) + head.substr(start, slash - start);
+    if (const RawValue* v = raw.find(key))
+      origins += (origins.empty() ? "" : ", ") + (one_key ? v->origin : key + ": " + v->origin);
+    start = slash + 1;
+  }
+  return origins.empty() ? e : InputError(msg + " (" + origins + ")");
 }
 
 double read_double(const RawConfig& raw, const std::string& key, double fallback) {
@@ -84,6 +105,37 @@ std::string read_word(const RawConfig& raw, const std::string& key, const std::s
   return t;
 }
 
+std::vector<RadiusClass> parse_radius_list(const RawConfig& raw, const std::string& key) {
+  std::vector<RadiusClass> out;
+  std::stringstream ss(read_word(raw, key, ""));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    // One or two whole numbers: a stream's >> would take "0.002 w" as the
+    // radius with weight 1, and "0.002x" as 0.002.
+    std::istringstream in(item);
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    if (words.empty()) throw InputError(describe(raw, key) + ": expected \"r1 w1, r2 w2, ...\"");
+    RadiusClass c;
+    const auto number = [](const std::string& w, double& v) {
+      const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+      return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
+    };
+    if (words.size() > 2 || !number(words[0], c.radius_m) ||
+        (words.size() == 2 && !number(words[1], c.weight)) || !(c.radius_m > 0.0) || !(c.weight > 0.0))
+      throw InputError(describe(raw, key) + ": '" + trim(item) +
+                       "' is not 'radius weight' with both positive numbers");
+    out.push_back(c);
+  }
+  if (out.empty()) throw InputError(describe(raw, key) + ": empty list");
+  double sum = 0.0;
+  for (const auto& c : out) sum += c.weight;
+  if (!std::isfinite(sum))
+    throw InputError(describe(raw, key) + ": the weights sum to " + number_text(sum) +
+                     "; they are relative, give smaller ones");
+  return out;
+}
+
 RadiusDistribution read_radius_distribution(const RawConfig& raw, const std::string& section,
                                             double r_min_default_m, double r_max_default_m) {
   const std::string list_key = section + ".radii", min_key = section + ".r_min", max_key = section + ".r_max";
@@ -98,21 +150,7 @@ RadiusDistribution read_radius_distribution(const RawConfig& raw, const std::str
   }
   for (const std::string& k : {min_key, max_key})
     if (has_key(raw, k)) throw InputError(describe(raw, k) + ": not used together with " + list_key);
-  std::stringstream ss(read_word(raw, list_key, ""));
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::istringstream in(item);
-    RadiusClass c;
-    if (!(in >> c.radius_m)) throw InputError(describe(raw, list_key) + ": expected \"r1 w1, r2 w2, ...\"");
-    if (!(in >> c.weight)) c.weight = 1.0;
-    std::string rest;
-    if (in >> rest || !(c.radius_m > 0.0) || !(c.weight > 0.0) || !std::isfinite(c.radius_m) ||
-        !std::isfinite(c.weight))
-      throw InputError(describe(raw, list_key) + ": '" + trim(item) +
-                       "' is not 'radius weight' with both positive");
-    out.radii.push_back(c);
-  }
-  if (out.radii.empty()) throw InputError(describe(raw, list_key) + ": empty list");
+  out.radii = parse_radius_list(raw, list_key);
   return out;
 }
 

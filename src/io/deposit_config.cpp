@@ -1,9 +1,10 @@
 #include "silo/io/deposit_config.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <string>
 
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/config_words.hpp"
 
 namespace silo::io {
@@ -45,10 +46,13 @@ DepositSetup read_deposit_setup(const Config& c) {
     if (n < 1 || n > kMaxGrains) throw InputError(describe(raw, "deposit.grains") + ": must be in [1, 5e7]");
     p.grains = n;
   } else {
-    if (to_fill > kMaxGrains)
+    // Negated, so that a NaN is refused too; the count is a double for the
+    // message (tiny radii make it beyond any integer type, even inf).
+    if (!(to_fill <= kMaxGrains))
       throw InputError("deposit.grains is required: filling " + describe(raw, "deposit.fill_height") +
-                       " takes about " + std::to_string(static_cast<long long>(to_fill)) +
-                       " grains, above the limit of 5e7");
+                       " with grains of " +
+                       describe(raw, has_key(raw, "deposit.radii") ? "deposit.radii" : "deposit.r_min") +
+                       " takes about " + number_text(to_fill, 3) + " grains, above the limit of 5e7");
     p.grains = static_cast<std::int64_t>(to_fill);
   }
   p.max_roll_steps = read_int(raw, "deposit.max_roll_steps", 200);

@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "silo/common/error.hpp"
 #include "silo/common/radii.hpp"
 #include "silo/geometry/shapes.hpp"
 #include "silo/geometry/silo_geometry.hpp"
@@ -59,6 +61,14 @@ std::string describe(const RawConfig& raw, const std::string& key);
 // r_max < r_min, naming the key, the value and its origin.
 RadiusDistribution read_radius_distribution(const RawConfig& raw, const std::string& section,
                                             double r_min_default_m, double r_max_default_m);
+// The list form alone: `key` = "r1 w1, r2 w2, ...", each class one or two
+// finite numbers, both positive, the weights' sum finite.
+std::vector<RadiusClass> parse_radius_list(const RawConfig& raw, const std::string& key);
+// The modules below io name their keys and values but not where they came
+// from: "dem.dt = 0.0002 s exceeds ..." or "silo.outlet_x/outlet_y/outlet_size:
+// the circular outlet ...". This appends the origin ("file:line" or "--set")
+// of each key so named that the config gives; `e` unchanged if none.
+InputError with_origin(const RawConfig& raw, const InputError& e);
 
 // The CA and the deposition model fill the prismatic part over a flat floor
 // only (DESIGN §1): a silo with a hopper is refused with exit 2, naming the
