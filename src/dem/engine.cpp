@@ -68,6 +68,7 @@ std::size_t Engine::remove_below(double z_m) {
     removed_dissipation_J_[3] += p_.work[i] + work_end_term(i);
   }
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min, remove);
+  make_pair_constants();
   max_disp2_ = 0.0;
   for_each_array(rec_, [](auto& v) { v.clear(); });  // per slot: stale until the next recording step
   return k;
@@ -127,7 +128,29 @@ void Engine::update_neighbours() {
   const double half_skin = 0.5 * s_.skin_m;
   if (lists_.pos_at_build.size() == p_.size() && max_disp2_ <= half_skin * half_skin) return;
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min);
+  make_pair_constants();
   max_disp2_ = 0.0;
+}
+
+void Engine::make_pair_constants() {
+  if (!s_.per_pair_constants) return;
+  entry_pc_.resize(lists_.partner.size());
+  wall_pc_.resize(p_.size());
+  std::visit(
+      [&](const auto& law) {
+        for_each_grain(
+            p_.size(),
+            [&](std::size_t i) {
+              const double r = p_.radius[i], m = p_.mass[i];
+              wall_pc_[i] = pair_with_wall(law, r, m);
+              for (std::uint32_t e = lists_.offset[i]; e < lists_.offset[i + 1]; ++e) {
+                const std::size_t j = lists_.partner[e];
+                entry_pc_[e] = pair_of_grains(law, r, m, p_.radius[j], p_.mass[j]);
+              }
+            },
+            s_.parallel_min);
+      },
+      s_.law);
 }
 
 Energies Engine::energies() const {

@@ -85,6 +85,7 @@ void Engine::load_state(ByteReader& in) {
   p_ = std::move(p);
   lists_ = std::move(l);
   rec_ = std::move(rec);
+  make_pair_constants();  // derived from the grains and the lists
 }
 
 std::size_t Engine::memory_bytes() const {
@@ -93,6 +94,7 @@ std::size_t Engine::memory_bytes() const {
   for_each_array(p_, add);
   for_each_array(lists_, add);
   for_each_array(rec_, add);
+  add(entry_pc_), add(wall_pc_);
   return b;
 }
 

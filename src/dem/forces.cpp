@@ -112,6 +112,7 @@ template <class Law, bool Record, bool Rolling, bool PerPair>
 void Engine::pair_pass(const Law& law) {
   const PairArrays arrays = pair_arrays(law);
   const std::uint32_t* row_offset = lists_.offset.data();
+  const PairConstants* entry_pc = entry_pc_.data();  // PerPair: each entry's own
   for_each_grain_balanced(
       p_.size(), [&](std::size_t i) { return row_offset[i] + 2 * i; },  // a row costs about two entries more
       [&](std::size_t i) {
@@ -180,9 +181,7 @@ void Engine::pair_pass(const Law& law) {
             const V3& nrm = kin.n;
             const double arm_i = kin.arm_i, arm_j = kin.arm_j;
             V3 xi = v3(xi_e[e]);
-            PairConstants own;
-            if constexpr (PerPair) own = pair_of_grains(law, ri, mass[i], radius[j], mass[j]);
-            const PairConstants& pc = PerPair ? own : pc_class;
+            const PairConstants& pc = PerPair ? entry_pc[e] : pc_class;
             const ContactForceT<double> cf = contact_force<Law>(pc, kin.delta, nrm, kin.v_rel, dt, xi);
             store(xi_e[e], xi);
             const V3 nxt = cross(nrm, cf.f_tangential);
@@ -226,7 +225,7 @@ template <class Law, bool Record, bool Rolling, bool PerPair, bool Sparse>
 auto Engine::gather_body(const Law& law, double kick_h) {
   const double dt = s_.dt_s;
   const double* __restrict inv_mass = p_.inv_mass.data();
-  const double* __restrict mass = p_.mass.data();
+  const PairConstants* grain_wall_pc = wall_pc_.data();  // PerPair: each grain's own
   const PairConstants pc_class = law.wall;
   const Vec3* __restrict pos = p_.pos.data();
   Vec3* __restrict vel = p_.vel.data();  // written by the closing half kick
@@ -284,9 +283,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       const double arm = ri - 0.5 * delta;
       const V3 v_rel = vi - arm * cross(wi, nrm);
       V3 xi = v3(wall_xi[e]);
-      PairConstants own;
-      if constexpr (PerPair) own = pair_with_wall(law, ri, mass[i]);
-      const PairConstants& pc = PerPair ? own : pc_class;
+      const PairConstants& pc = PerPair ? grain_wall_pc[i] : pc_class;
       const ContactForceT<double> cf = contact_force<Law>(pc, delta, nrm, v_rel, dt, xi);
       store(wall_xi[e], xi);
       f += cf.force;

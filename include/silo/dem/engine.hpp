@@ -168,11 +168,16 @@ class Engine {
   std::size_t hooke_fused(const HookeLaw& law, double kick_h);
   double mechanical_energy(std::size_t i) const;  // kinetic + potential of grain i, J
   double work_end_term(std::size_t i) const;      // engine.cpp
+  // Polydisperse: the constants of every list entry and of every grain with
+  // a wall, from their r* and m* (pair_of_grains, pair_with_wall), made at
+  // each rebuild, so the force stage does not evaluate the law's powers.
+  void make_pair_constants();
 
   EngineSetup s_;
   Particles p_;
   CellGrid grid_;
   NeighbourLists lists_;
+  std::vector<PairConstants> entry_pc_, wall_pc_;  // make_pair_constants; empty for one size
   std::size_t last_touching_ = 0;  // touching pairs at the last fused force stage (picks its gather)
   GrainRecord rec_;
   double max_disp2_ = 0.0;  // m^2, since the last build
