@@ -124,6 +124,12 @@ std::vector<Row> rows() {
       {"dem", "grains_over_capacity", dem, "--set dem.grains=1000", "dem.grains = 1000: the lattice",
        "--set"},
       {"dem", "grains_over_limit", dem, "--set dem.grains=60000000", "dem.grains = 6e+07", "--set"},
+      {"dem", "radius_weight_zero", dem + "radii = \"0.002 0\"\n", "", "dem.radii = 0.002 0", "@:16"},
+      {"dem", "radius_range_reversed", dem, "--set dem.r_min=0.003 --set dem.r_max=0.002",
+       "dem.r_max = 0.002", "--set"},
+      {"dem", "radius_forms_together", dem, "--set dem.r_min=0.002 --set dem.radii=0.002",
+       "dem.r_min = 0.002", "--set"},
+
       {"dem", "rain_rate", dem + "insert = rain\nrate = 1e9\n", "",
        "dem.rate = 1e+09 grains/s: more than the section", "@:17"},
       {"dem", "point_mass_rate", dem + "insert = point\nmass_rate = 1e4\n", "",
