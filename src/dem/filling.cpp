@@ -79,40 +79,36 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
                      " s: the silo has no outlet to open (silo.outlet_shape = none)");
   const RadiusDistribution sizes = grain_sizes(p, d_m);
   const double r = sizes.max_radius_m();
-  const auto pair_class = [&](double r_i, double r_j) {  // r_j = 0: grain i and a wall
-    const double m_i = rho_kg_m3 * 4.0 / 3.0 * pi * r_i * r_i * r_i;
-    const double m_j = rho_kg_m3 * 4.0 / 3.0 * pi * r_j * r_j * r_j;
-    PairConstants c;
-    c.r_eff_m = r_j == 0.0 ? r_i : r_i * r_j / (r_i + r_j);
-    c.m_eff_kg = r_j == 0.0 ? m_i : m_i * m_j / (m_i + m_j);
-    return c;
-  };
+  // The law's two classes: the largest grains (all of them for one size).
+  const double m = rho_kg_m3 * pi * (2 * r) * (2 * r) * (2 * r) / 6.0;
   PairConstants grain, wall;
-  if (sizes.one_size()) {  // the one-size classes, as they always were
-    const double m = rho_kg_m3 * pi * (2 * r) * (2 * r) * (2 * r) / 6.0;
-    grain.r_eff_m = 0.5 * r;
-    grain.m_eff_kg = 0.5 * m;
-    wall.r_eff_m = r;
-    wall.m_eff_kg = m;
-  } else {  // per pair in the force stage; the classes keep mu, mu_r and the largest grains
-    grain = pair_class(r, r);
-    wall = pair_class(r, 0.0);
-  }
+  grain.r_eff_m = 0.5 * r;
+  grain.m_eff_kg = 0.5 * m;
   grain.mu = p.friction;
+  wall.r_eff_m = r;
+  wall.m_eff_kg = m;
   wall.mu = p.wall_friction;
   grain.mu_roll = wall.mu_roll = p.rolling_friction;
   EngineSetup s;
   s.law = make_contact_law(p.contact, p.law, grain, wall);
   double t_c = contact_time_s(s.law, p.law);
   if (!sizes.one_size()) {
-    // The shortest collision of any pair: the extremes of r* and m* lie at
-    // the smallest and largest radii (grain-grain and grain-wall).
-    const double lo_r = sizes.min_radius_m();
-    for (const auto& [ri, rj] : {std::pair{lo_r, lo_r}, {lo_r, r}, {lo_r, 0.0}, {r, 0.0}}) {
-      PairConstants c = pair_class(ri, rj);
-      c.mu = p.friction;
-      t_c = std::min(t_c, contact_time_s(make_contact_law(p.contact, p.law, c, c), p.law));
-    }
+    // The shortest collision of any pair (per pair in the force stage): the
+    // extremes of r* and m* lie at the smallest and largest radii.
+    const double r_lo = sizes.min_radius_m();
+    const auto mass = [&](double r_m) { return rho_kg_m3 * 4.0 / 3.0 * pi * r_m * r_m * r_m; };
+    t_c = std::visit(
+        [&](const auto& law) {
+          using Law = std::decay_t<decltype(law)>;
+          double t = t_c;
+          for (double r_j : {r_lo, r})
+            t = std::min(t,
+                         Law::contact_time_s(pair_of_grains(law, r_lo, mass(r_lo), r_j, mass(r_j)), p.law));
+          for (double r_i : {r_lo, r})
+            t = std::min(t, Law::contact_time_s(pair_with_wall(law, r_i, mass(r_i)), p.law));
+          return t;
+        },
+        s.law);
   }
   s.per_pair_constants = !sizes.one_size();
   s.dt_s = resolve_time_step(p, t_c);

@@ -143,7 +143,8 @@ std::string contact_law_keywords();  // "hooke|hertz"
 // The constants of the pair of grains (r_i, m_i) and (r_j, m_j), or of grain i
 // and a wall (pair_with_wall: r* = r_i, m* = m_i): the class's mu and mu_roll,
 // r* = r_i r_j / (r_i + r_j), m* likewise, through the law's own formulas.
-// Polydisperse runs evaluate them per contact, as LIGGGHTS does.
+// Polydisperse runs use them per pair, as LIGGGHTS does (the engine makes
+// them at each list rebuild).
 template <class Law>
 PairConstants pair_of_grains(const Law& law, double r_i, double m_i, double r_j, double m_j) {
   PairConstants p = law.grain;

@@ -74,8 +74,7 @@ void for_each_array(R& r, F&& f) { f(r.moment), f(r.elastic_J), f(r.contact_forc
 // gives the total dissipation -work_J - elastic_J to second order in dt.
 // Regrouped by force, the sum is dt (F_n - m g) . v_n per step at the
 // full-step velocity (one product per grain in the first kick) and two end
-// terms (Engine::work_end_term);
-// the per-channel split (each contact's dashpot and sliding at the mid-step
+// terms (Engine::work_end_term). The per-channel split (each contact's dashpot and sliding at the mid-step
 // velocity) is first order, and the channels' sum differs from the total by
 // O(dt) (`channels_error_J`).
 struct Energies {
