@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, then the whole test suite:
 # format check, Release build + ctest, AddressSanitizer/UBSan build + ctest,
+# kill -9 trials on the Release binary (tools/kill_trials.sh, 4 a command),
 # then each libFuzzer harness for 10 s (tools/fuzz.sh) where clang is present.
 # Under CI (CI=true) warnings are errors.
 set -euo pipefail
@@ -21,6 +22,8 @@ for type in release asan; do
   (cd "$root/build/$type" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$jobs")
 done
+echo "== faults: kill -9 at random moments"
+"$root/tools/kill_trials.sh" 4
 if command -v clang++ >/dev/null; then
   echo "== fuzz (10 s a harness)"
   "$root/tools/fuzz.sh" 10

@@ -13,6 +13,7 @@
 #include "silo/io/config.hpp"
 #include "silo/io/dem_config.hpp"
 #include "silo/io/deposit_config.hpp"
+#include "silo/io/footprint.hpp"
 
 namespace silo::cli {
 
@@ -26,11 +27,18 @@ struct CommonOptions {
   std::optional<std::uint64_t> seed;
   std::optional<int> threads;
   bool quiet = false;
-  bool no_dem = false;                // compare --no-dem
-  bool allow_invalid = false;         // --allow-unsettled: exit 0 for an invalid result
-  bool resume = false;                // --resume [FILE]
-  std::filesystem::path resume_file;  // empty: the newest checkpoint in out_dir
+  bool no_dem = false;                     // compare --no-dem
+  bool allow_invalid = false;              // --allow-unsettled: exit 0 for an invalid result
+  bool resume = false;                     // --resume [FILE]
+  std::filesystem::path resume_file;       // empty: the newest checkpoint in out_dir
+  std::optional<double> max_memory_bytes;  // --max-memory: below the machine's available memory
 };
+
+// --threads, or every core.
+int worker_threads(const CommonOptions& opts);
+// Refuses (InputError, exit status 2) a model whose estimated memory exceeds
+// what this process may use (io/footprint.hpp); call before it allocates.
+void require_memory(const CommonOptions& opts, const io::Footprint& f);
 
 // The options beyond the ones every command takes (--config, --set, --out,
 // --quiet, --help): a command names those it reads, and refuses the others.

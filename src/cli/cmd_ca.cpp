@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "cli.hpp"
 #include "model_run.hpp"
@@ -15,6 +14,13 @@ namespace silo::cli {
 namespace {
 
 io::CaInputs prepare(const CommonOptions& opts, const io::Config& c, bool ensemble) {
+  const io::CaSetup s = io::read_ca_setup(c, ensemble ? ca::Rule::random : ca::Rule::normal);
+  if (ensemble) {
+    const io::EnsembleSetup e = io::read_ensemble_setup(c);
+    require_memory(opts, io::ca_footprint(c, s, &e, worker_threads(opts)));
+  } else {
+    require_memory(opts, io::ca_footprint(c, s, nullptr, 1));
+  }
   io::CaInputs in = io::prepare_ca(c, ensemble);
   io::ensure_output_dir(opts.out_dir);
   return in;
@@ -99,7 +105,7 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   eo.quantiles = e.quantiles;
   eo.exact_runs = e.exact_runs;
   eo.seed0 = opts.seed.value_or(1);
-  eo.threads = opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  eo.threads = worker_threads(opts);
   const auto t_run = Clock::now();
   ProgressLine line;
   eo.progress = [&](int done) {

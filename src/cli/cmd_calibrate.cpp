@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "cli.hpp"
 #include "model_run.hpp"
@@ -188,12 +187,20 @@ calibrate::CaModel ca_model(const CommonOptions& opts, const io::Config& c, cons
   model.section = &c.silo.section;
   model.lattice = setup.lattice;
   model.params = setup.params;
+  // The layer spacing is the lattice's h = d sqrt(2/3): the memory is checked
+  // before the first lattice is built.
+  const double h_m = setup.lattice.grain_diameter_m * std::sqrt(2.0 / 3.0);
+  model.params.layers = std::max(1, static_cast<int>(std::lround(ref.surface_m / h_m)));
+  model.threads = worker_threads(opts);
+  io::CaSetup sized = setup;
+  sized.params.layers = model.params.layers;
+  io::EnsembleSetup runs_of{};
+  runs_of.runs = runs;
+  require_memory(opts, io::ca_footprint(c, sized, &runs_of, model.threads));
   const ca::Lattice probe(c.silo.section, setup.lattice);
-  model.params.layers = std::max(1, static_cast<int>(std::lround(ref.surface_m / probe.h())));
   model.params.grain_weight_N *= ref.packing / io::lattice_packing(probe);
   model.runs = runs;
   model.seed0 = opts.seed.value_or(1);
-  model.threads = opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   return model;
 }
 

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <thread>
 
 #include "cli.hpp"
 #include "model_run.hpp"
@@ -263,8 +262,7 @@ Scales scales(const CommonOptions& opts, const io::Config& c, const Budget& b) {
   const double d = c.material.grain_diameter_m;
   const double h = d * std::sqrt(2.0 / 3.0);
   const double updates = c.silo.section.area_m2() / (0.866 * d * d) * (c.silo.height_m / h);
-  const double threads =
-      opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const double threads = worker_threads(opts);
   const double share = b.ca_seconds / 3.0, runs_n = b.ensemble_runs;
   Scales sc;
   sc.ca = scale_for(updates / 1e8, share);
@@ -283,22 +281,48 @@ Entry run_ca_model(const CommonOptions& opts, const char* name, const io::Config
 }
 
 // The deposition model, filled to the (scaled) wall top: a grain costs about 1e-5 s.
-Entry run_deposit_model(const CommonOptions& opts, const io::Config& c, const Scales& sc) {
+io::Config deposit_config(const io::Config& c, const Scales& sc) {
   const double s = sc.deposit;
-  const io::Config cd =
-      scaled(c, s,
-             {{"deposit.fill_height", io::format_double(s * c.silo.height_m)},
-              {"deposit.grains", std::to_string(std::int64_t(2 * sc.n_fill * s * s * s) + 100)}});
-  Entry e = entry("deposit", run_deposit_files(sub(opts, "deposit"), cd), cd, s);
+  return scaled(c, s,
+                {{"deposit.fill_height", io::format_double(s * c.silo.height_m)},
+                 {"deposit.grains", std::to_string(std::int64_t(2 * sc.n_fill * s * s * s) + 100)}});
+}
+
+io::Config dem_config(const io::Config& c, const Scales& sc) {
+  return scaled(c, sc.dem, dem_sets(c, sc.n_fill, sc.dem));
+}
+
+io::Config ensemble_config(const io::Config& c, const Scales& sc, const Budget& b) {
+  return scaled(c, sc.ensemble, {{"ensemble.runs", std::to_string(b.ensemble_runs)}});
+}
+
+Entry run_deposit_model(const CommonOptions& opts, const io::Config& c, const Scales& sc) {
+  const io::Config cd = deposit_config(c, sc);
+  Entry e = entry("deposit", run_deposit_files(sub(opts, "deposit"), cd), cd, sc.deposit);
   add_distribution_factors(e);
   return e;
 }
 
 Entry run_dem_model(const CommonOptions& opts, const io::Config& c, const Scales& sc) {
-  const io::Config cm = scaled(c, sc.dem, dem_sets(c, sc.n_fill, sc.dem));
+  const io::Config cm = dem_config(c, sc);
   Entry e = entry("dem", run_dem_files(sub(opts, "dem"), cm), cm, sc.dem);
   add_distribution_factors(e);
   return e;
+}
+
+// Every model's memory before the first one runs: a refusal after the DEM
+// would cost the DEM's hour. (Each run checks its own again.)
+void require_models_memory(const CommonOptions& opts, const io::Config& c, const Scales& sc,
+                           const Budget& b) {
+  const io::Config ca = scaled(c, sc.ca, {}), ens = ensemble_config(c, sc, b), dep = deposit_config(c, sc);
+  require_memory(opts, io::ca_footprint(ca, io::read_ca_setup(ca), nullptr, 1));
+  const io::EnsembleSetup e = io::read_ensemble_setup(ens);
+  require_memory(opts,
+                 io::ca_footprint(ens, io::read_ca_setup(ens, ca::Rule::random), &e, worker_threads(opts)));
+  require_memory(opts, io::deposit_footprint(dep, io::read_deposit_setup(dep)));
+  if (opts.no_dem) return;
+  const io::Config dem = dem_config(c, sc);
+  require_memory(opts, io::dem_footprint(dem, io::read_dem_params(dem), worker_threads(opts)));
 }
 
 // The calibrated CA: compare.calibration's fragment, else one fitted now
@@ -388,14 +412,13 @@ int run_compare(const CommonOptions& opts) {
   io::require_flat_floor(c, "silo compare (its CA and deposition model)");
   const Budget b = read_budget(c);
   check_calibration_file(c);
-  io::ensure_output_dir(opts.out_dir);
   const Scales sc = scales(opts, c, b);
+  require_models_memory(opts, c, sc, b);
+  io::ensure_output_dir(opts.out_dir);
 
   std::vector<Entry> models = references(c);
   models.push_back(run_ca_model(opts, "ca", scaled(c, sc.ca, {}), sc.ca, false));
-  const std::string runs = std::to_string(b.ensemble_runs);
-  Entry ens =
-      run_ca_model(opts, "ensemble", scaled(c, sc.ensemble, {{"ensemble.runs", runs}}), sc.ensemble, true);
+  Entry ens = run_ca_model(opts, "ensemble", ensemble_config(c, sc, b), sc.ensemble, true);
   carry_ensemble_band(ens);
   models.push_back(std::move(ens));
   models.push_back(run_deposit_model(opts, c, sc));

@@ -85,6 +85,7 @@ io::RunResult run_deposit_files(const CommonOptions& opts, const io::Config& c) 
   const auto t0 = Clock::now();
   io::require_flat_floor(c, "the deposition model");
   const io::DepositSetup setup = io::read_deposit_setup(c);
+  require_memory(opts, io::deposit_footprint(c, setup));
   io::ensure_output_dir(opts.out_dir);
   const std::uint64_t seed = opts.seed.value_or(1);
 

@@ -2,6 +2,7 @@
 // Exit status: 0 success, 2 bad input (config, file, value), 3 finished but
 // the result is not valid (io/validity.hpp), 1 anything else.
 
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -15,6 +16,9 @@
 
 int main(int argc, char** argv) {
   using namespace silo::cli;
+  // A file size limit (ulimit -f) then fails the write with EFBIG, which the
+  // atomic writer reports (exit 1, no file), instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     print_main_help();
     return argc < 2 ? 2 : 0;

@@ -2,12 +2,14 @@
 // options and the INI config file (its syntax: [section] headers, key = value,
 // '#' comments).
 
+#include <algorithm>
 #include <boost/make_shared.hpp>
 #include <boost/program_options.hpp>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #include "cli.hpp"
@@ -117,6 +119,14 @@ io::RawConfig read_raw_config(const CommonOptions& opts) {
   return raw;
 }
 
+int worker_threads(const CommonOptions& opts) {
+  return opts.threads.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+void require_memory(const CommonOptions& opts, const io::Footprint& f) {
+  io::require_memory(f, io::memory_limit(opts.max_memory_bytes));
+}
+
 void warn(const CommonOptions& opts, const std::string& message) {
   std::cerr << "silo " << opts.command << ": warning: " << message << "\n";
 }
@@ -134,6 +144,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   std::string out = "out", resume;
   std::uint64_t seed = 0;
   int threads = 0;
+  std::string max_memory;
   // `all` parses every option, so that one a command does not take is named
   // in its refusal; `shown` is the command's own, for its --help.
   po::options_description all,
@@ -158,6 +169,8 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   add(kAllowInvalid, "allow-unsettled", po::bool_switch(&o.allow_invalid),
       "exit 0 for a finished run whose result is not valid (a DEM bed that did not settle); the files "
       "still say so");
+  add(0, "max-memory", po::value<std::string>(&max_memory),
+      "refuse a run estimated to need more (e.g. 4GiB; default: the memory available)");
   add(0, "quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
   // An implicit value is only taken from "--resume=FILE": join "--resume FILE".
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -188,6 +201,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
     o.resume = true;
     o.resume_file = resume;
   }
+  if (vm.count("max-memory")) o.max_memory_bytes = io::parse_memory_size(max_memory, "--max-memory");
   if (vm.count("threads")) {
     if (threads < 1 || threads > 1024)
       throw InputError("--threads " + std::to_string(threads) + ": must be in [1, 1024]");

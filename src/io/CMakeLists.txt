@@ -16,6 +16,7 @@ add_library(silo_io
   comparison.cpp
   janssen_result.cpp
   ca_config.cpp
+  footprint.cpp
   dem_config.cpp
   deposit_config.cpp)
 add_library(silo::io ALIAS silo_io)

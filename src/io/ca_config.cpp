@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/io/config_words.hpp"
 
@@ -95,12 +96,14 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
   if (s.params.random_max_tries < 1 || s.params.random_max_tries > 1000000)
     throw InputError(describe(raw, "ca.random_tries") + ": must be in [1, 1e6]");
   s.params.grain_weight_N = c.material.grain_mass_kg() * gravity_m_s2;
-  // One layer holds A / (d^2 sqrt(3)/2) sites: refuse what would not fit in memory.
+  // One layer holds A / (d^2 sqrt(3)/2) sites. Their memory is the command's
+  // check (io/footprint.hpp); here the lattice's 32-bit cell indices bound
+  // them, with room for the rows' ends.
   const double sites =
       c.silo.section.area_m2() / (c.material.grain_diameter_m * c.material.grain_diameter_m * 0.866);
-  if (sites > 2e8)
-    throw InputError(describe(raw, "material.grain_diameter") + ": " + std::to_string(sites) +
-                     " lattice sites per layer exceed the 2e8 the automaton holds in memory");
+  if (sites > 1e9)
+    throw InputError(describe(raw, "material.grain_diameter") + ": " + number_text(sites, 3) +
+                     " lattice sites per layer exceed the 1e9 of the lattice's 32-bit cell indices");
   return s;
 }
 

@@ -1,10 +1,15 @@
 #include "silo/io/output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <ext/stdio_filebuf.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,30 +19,121 @@
 
 namespace silo::io {
 
+namespace {
+
+[[noreturn]] void fail_errno(const std::string& what, int err) {
+  throw std::runtime_error(what + ": " + std::strerror(err));
+}
+
+// An unnamed file in `dir` (O_TMPFILE): a process killed while writing it
+// leaves nothing behind. -1 where the file system cannot make one.
+int open_unnamed(const std::filesystem::path& dir) {
+#ifdef O_TMPFILE
+  return ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+#else
+  (void)dir;
+  errno = EOPNOTSUPP;
+  return -1;
+#endif
+}
+
+// Whether open_unnamed failed because the file system has no O_TMPFILE (then
+// a named temporary file does), not because the directory is unwritable.
+bool no_unnamed_files(int err) { return err == EOPNOTSUPP || err == EISDIR || err == EINVAL; }
+
+// Gives the unnamed file `fd` the name `name` (which must not exist).
+int link_unnamed(int fd, const std::filesystem::path& name) {
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) return 0;
+#ifdef AT_EMPTY_PATH
+  if (errno == ENOENT && ::linkat(fd, "", AT_FDCWD, name.c_str(), AT_EMPTY_PATH) == 0) return 0;
+#endif
+  return -1;
+}
+
+std::filesystem::path temp_name(const std::filesystem::path& path) {
+  // The pid keeps two concurrent runs into one directory from sharing a name.
+  std::filesystem::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  return tmp;
+}
+
+// Writes everything `write` puts into the stream to `fd`, then closes it;
+// throws naming `shown` on a short write (disk full, file size limit).
+void write_fd(int fd, const std::string& shown, const std::function<void(std::ostream&)>& write) {
+  int err = 0;
+  {
+    __gnu_cxx::stdio_filebuf<char> buf(fd, std::ios::out | std::ios::binary, 1 << 16);
+    std::ostream out(&buf);
+    write(out);
+    out.flush();
+    if (!out) err = errno ? errno : EIO;
+  }  // the filebuf closes fd
+  if (err) fail_errno("write to " + shown + " failed", err);
+}
+
+}  // namespace
+
 void ensure_output_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec)) {
     if (!std::filesystem::is_directory(dir, ec))
       throw InputError("--out " + dir.string() + ": exists and is not a directory");
-    return;
+  } else {
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+      throw std::runtime_error("--out " + dir.string() + ": cannot create the directory (" + ec.message() +
+                               ")");
   }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
+  // Found now, not after an hour of DEM: the directory takes a file.
+  int fd = open_unnamed(dir);
+  if (fd < 0 && no_unnamed_files(errno)) {
+    const std::filesystem::path probe = temp_name(dir / ".silo-probe");
+    fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd >= 0) ::unlink(probe.c_str());
+  }
+  if (fd < 0) fail_errno("--out " + dir.string() + ": cannot write a file there", errno);
+  ::close(fd);
 }
 
 void write_stream_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
-  // The pid keeps two concurrent runs into one directory from sharing a temp file.
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + tmp.string() + " for writing");
-    write(out);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("write to " + tmp.string() + " failed (disk full?)");
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path tmp = temp_name(path);
+  errno = 0;
+  const int fd = open_unnamed(dir);
+  if (fd >= 0) {
+    // Unnamed until whole: linked straight to the target where there is none
+    // (atomic, fails if one appeared), else to the temporary name and renamed
+    // over the target; only a kill between those two calls leaves the
+    // temporary name, and then with the whole content.
+    const int dup_fd = ::dup(fd);
+    if (dup_fd < 0) {
+      const int err = errno;
+      ::close(fd);
+      fail_errno("cannot write " + path.string(), err);
+    }
+    try {
+      write_fd(fd, path.string(), write);
+    } catch (...) {
+      ::close(dup_fd);
+      throw;
+    }
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(path, ec);
+    const int linked = link_unnamed(dup_fd, exists ? tmp : path);
+    const int err = errno;
+    ::close(dup_fd);
+    if (linked != 0) fail_errno("cannot name " + path.string(), err);
+    if (!exists) return;
+  } else {
+    if (!no_unnamed_files(errno)) fail_errno("cannot write " + path.string(), errno);
+    const int named = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (named < 0) fail_errno("cannot open " + tmp.string() + " for writing", errno);
+    try {
+      write_fd(named, tmp.string(), write);
+    } catch (...) {
+      ::unlink(tmp.c_str());
+      throw;
     }
   }
   std::error_code ec;
