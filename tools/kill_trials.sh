@@ -43,8 +43,9 @@ vtk_every = 4000
 EOF
 cat >"$work/compare.ini" <<'EOF'
 [silo]
-shape = square
-side = 0.1
+shape = circle
+diameter = 0.11
+segments = 32
 height = 0.2
 [material]
 grain_diameter = 0.006

@@ -19,9 +19,9 @@ namespace silo::io {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Arrays grown by push_back hold up to twice their size, and malloc adds its
-// own; the estimates count element sizes and multiply by this.
-constexpr double kSlack = 1.25;
+// The estimates count element sizes and multiply by this for the allocator
+// and the arrays not counted (tools/memory_check.sh measures the rest).
+constexpr double kSlack = 1.1;
 
 std::string sci(double v) {
   char buf[32];
@@ -126,8 +126,10 @@ Footprint ca_footprint(const Config& c, const CaSetup& s, const EnsembleSetup* e
   // sites, the six-support stencil where asked.
   double lattice_B = 3.0 * (sizeof(Vec2) + 1.0) * sites + 3.0 * sizeof(ca::BoundarySite) * boundary;
   if (s.supports == 6) lattice_B += 3.0 * sizeof(ca::SixSite) * sites;
-  // A sweep: two layers of x, y, z loads and the phase's appearance order.
-  const double sweep_B = (2.0 * 3.0 * sizeof(double) + 3.0 * sizeof(std::int32_t)) * sites;
+  // A sweep: two layers of x, y, z loads, and a heap's appearance order.
+  const double sweep_B = (2.0 * 3.0 * sizeof(double) +
+                          (s.params.surface == ca::Surface::heap ? 3.0 * sizeof(std::int32_t) : 0.0)) *
+                         sites;
   // A run's result: its layers and, for one run, the floor's loads.
   const double row_B = sizeof(ca::CaLayerResult) + sizeof(LayerRow) + 16.0 * sizeof(double);
   const double run_B = layers * row_B;
@@ -138,7 +140,7 @@ Footprint ca_footprint(const Config& c, const CaSetup& s, const EnsembleSetup* e
   const std::string lattice_text = sci(sites) + " sites a layer x (" + sci(lattice_B / sites) +
                                    " B lattice + " + sci(sweep_B / sites) + " B a sweep)";
   if (!ensemble) {
-    const double floor_B = sizeof(ca::FloorLoad) * sites;
+    const double floor_B = 2.0 * sizeof(ca::FloorLoad) * sites;  // grown by push_back: the last copy
     f.bytes = kSlack * (lattice_B + sweep_B + run_B + floor_B);
     f.detail = lattice_text + ", " + sci(layers) + " layers";
     f.remedy += "; fewer ca.layers shortens the profile.";
@@ -177,7 +179,7 @@ Footprint deposit_footprint(const Config& c, const DepositSetup& s) {
                           4.0 * sizeof(double) + 3.0 * 3.0 * sizeof(double) + 2.0 + sizeof(std::int32_t);
   Footprint f;
   f.model = "the deposition";
-  f.bytes = kSlack * sphere_B * (grains + wall);  // grown by push_back
+  f.bytes = 1.25 * kSlack * sphere_B * (grains + wall);  // grown by push_back
   f.detail = sci(grains) + " grains and " + sci(wall) + " wall spheres x " + sci(sphere_B) + " B";
   f.remedy = "Fewer " + describe(c.raw, "deposit.grains") + ", a lower " +
              describe(c.raw, "deposit.fill_height") + " or coarser grains reduce it.";
@@ -215,10 +217,9 @@ Footprint dem_footprint(const Config& c, const dem::DemParams& p, int threads) {
   (void)threads;  // the force stage writes each entry once: no per-thread copies
   Footprint f;
   f.model = "the DEM";
-  // The lists are sized exactly at each build (neighbours.cpp, fill_tight):
-  // a tenth for the allocator.
+  // The lists are sized exactly at each build (neighbours.cpp, fill_tight).
   f.bytes =
-      1.1 * (grains * (grain_B + entries * (entry_B + rebuild_B)) + 2.0 * cells * sizeof(std::uint32_t));
+      kSlack * (grains * (grain_B + entries * (entry_B + rebuild_B)) + 2.0 * cells * sizeof(std::uint32_t));
   f.detail = sci(grains) + " grains x (" + sci(grain_B) + " B + " + sci(entries) + " neighbour entries x " +
              sci(entry_B + rebuild_B) + " B), " + sci(cells) + " cells";
   f.remedy = "Fewer " + describe(c.raw, "dem.grains") + " (or compare.dem_grains for compare) reduces it.";
