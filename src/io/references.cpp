@@ -4,10 +4,23 @@
 #include <cmath>
 #include <string>
 
+#include "silo/common/error.hpp"
 #include "silo/common/vec.hpp"
 
 namespace silo::io {
 namespace {
+
+// EN 1991-4's vertical-wall filling pressures at depth z (en1991.hpp). Where
+// the standard's expressions do not cover the silo and material (the squat
+// silo's h_o >= z_o: a very rough wall, a steep repose angle, a wide section),
+// the refusal names the config keys they come from, r.en1991_inputs.
+reference::En1991Pressures en1991_at(const ReferenceSetup& r, reference::LoadCase c, double z_m) {
+  try {
+    return reference::en1991_pressures(r.en1991, r.en1991_silo, c, z_m);
+  } catch (const InputError& e) {
+    throw InputError(r.en1991_inputs + ": " + e.what());
+  }
+}
 
 // The hopper of DESIGN §1: the section scaled about the outlet centre from 1
 // at the transition to k = outlet/d_c at the floor, linearly, so the scale is
@@ -59,7 +72,7 @@ void compute_hopper_loads(HopperReference& h, const ReferenceSetup& r) {
   const auto ve = reference::characteristic_values(r.en1991, LoadCase::max_hopper_discharge);
   const double gamma_u = r.en1991.gamma_u_N_m3;
   auto p_vft = [&](LoadCase c) {  // (6.2) with the vertical wall's p_vf at z = h_c (6.1.2(2))
-    return covered ? h.C_b * reference::en1991_pressures(r.en1991, r.en1991_silo, c, z_t).p_vf_Pa : 0.0;
+    return covered ? h.C_b * en1991_at(r, c, z_t).p_vf_Pa : 0.0;
   };
   h.en1991_class = reference::classify_hopper(top.beta_deg, vf.K, vf.mu);
   h.filling = reference::hopper_filling(h.en1991_class, {gamma_u, vf.K, vf.mu, vf.phi_i_deg}, top,
@@ -104,6 +117,17 @@ ReferenceSetup make_reference_setup(const Config& c, double packing_fraction, Un
   const double slender = r.en1991_silo.h_c_m / r.en1991_silo.d_c_m;
   r.slenderness = reference::classify_slenderness(slender);
   r.discharge = reference::discharge_factors(slender);
+  r.en1991_inputs = describe(c.raw, "material.friction_angle") + ", " +
+                    describe(c.raw, "material.wall_friction_angle") + ", " +
+                    describe(c.raw, "material.repose_angle") +
+                    (c.material.name.empty() ? "" : " of " + describe(c.raw, "material.name"));
+  // A squat or intermediate silo outside the standard's expressions is
+  // refused here, before a model runs (a model's fill lower than the wall
+  // can make a slender silo squat: add_reference_columns refuses that).
+  if (r.slenderness != reference::Slenderness::slender)
+    for (const auto lc :
+         {reference::LoadCase::max_p_h, reference::LoadCase::max_p_w, reference::LoadCase::max_p_v})
+      en1991_at(r, lc, 0.0);
   if (c.silo.has_hopper()) {
     r.hopper = hopper_geometry(c);
     r.hopper->transition_depth_m = r.en1991_silo.h_c_m;  // the fill level with the wall top
@@ -162,9 +186,9 @@ void add_reference_columns(LayerProfile& profile, const ReferenceSetup& r) {
     // Without a vertical wall in the fill a row off the hopper lies above
     // the surface (z = 0): every load there is zero.
     if (!r.vertical_wall) continue;
-    const auto h = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_h, z);
-    const auto w = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_w, z);
-    const auto v = reference::en1991_pressures(r.en1991, r.en1991_silo, reference::LoadCase::max_p_v, z);
+    const auto h = en1991_at(r, reference::LoadCase::max_p_h, z);
+    const auto w = en1991_at(r, reference::LoadCase::max_p_w, z);
+    const auto v = en1991_at(r, reference::LoadCase::max_p_v, z);
     phf[i] = h.p_hf_Pa;
     phe[i] = h.p_he_Pa;
     pwf[i] = w.p_wf_Pa;

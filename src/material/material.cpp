@@ -12,10 +12,13 @@
 namespace silo::material {
 namespace {
 
-void require_angle(double deg, const char* key) {
+// `at_zero`: why the angle cannot be 0 (the tangent of the angle is the
+// friction coefficient; at 90 deg it is infinite).
+void require_angle(double deg, const char* key, const char* at_zero) {
   if (!std::isfinite(deg) || deg <= 0.0 || deg >= 90.0)
-    throw InputError(std::string(key) + " = " + number_text(deg) +
-                     " deg is outside the open interval (0, 90) deg");
+    throw InputError(
+        std::string(key) + " = " + number_text(deg) + " deg is outside the open interval (0, 90) deg (" +
+        (deg >= 90.0 ? "its tangent, the friction coefficient, is infinite at 90 deg" : at_zero) + ")");
 }
 
 // EN 1991-4 Table 4.1's wall surface categories: D1 slippery, D2 smooth, D3 rough.
@@ -36,9 +39,17 @@ double Material::grain_mass_kg() const {
 void validate(const Material& m) {
   require_positive(m.grain_diameter_m, "material.grain_diameter", "m");
   require_positive(m.density_kg_m3, "material.density", "kg/m^3");
-  require_angle(m.friction_angle_deg, "material.friction_angle");
-  require_angle(m.wall_friction_angle_deg, "material.wall_friction_angle");
-  require_angle(m.repose_angle_deg, "material.repose_angle");
+  require_angle(
+      m.friction_angle_deg, "material.friction_angle",
+      "a solid without internal friction is a liquid: it has no angle of repose, and the CA and the "
+      "deposition split their loads within its friction cone; a frictionless model: "
+      "ca.friction_angle = 0, dem.friction = 0");
+  require_angle(m.wall_friction_angle_deg, "material.wall_friction_angle",
+                "mu_w = 0 makes Janssen's and EN 1991-4's z0 = A/(K mu_w U) infinite, the hydrostatic limit "
+                "they do not represent; a frictionless wall in a model: ca.wall = smooth with "
+                "ca.wall_friction_angle = 0, dem.wall_friction = 0");
+  require_angle(m.repose_angle_deg, "material.repose_angle",
+                "a heap at 0 deg is a flat surface: leave ca.surface = flat");
   if (m.K) require_positive(*m.K, "material.K");
   if (m.unit_weight_N_m3) require_positive(*m.unit_weight_N_m3, "material.unit_weight", "N/m^3");
 }

@@ -95,8 +95,11 @@ En1991Pressures squat_filling(double gamma, double K, double mu, double A_over_U
                               double tan_phi_r, double z) {
   const double z_o = A_over_U / (K * mu);
   if (!(h_o < z_o)) {
-    throw InputError("en1991: h_o = " + number_text(h_o) + " m is not below z_o = " + number_text(z_o) +
-                     " m; the squat/intermediate expressions (5.75)-(5.78) need h_o < z_o");
+    throw InputError("en1991: the top pile's wall contact h_o = " + number_text(h_o) +
+                     " m is not above z_o = A/(K mu U) = " + number_text(z_o) +
+                     " m; the squat/intermediate expressions (5.75)-(5.78) need h_o < z_o (their exponent "
+                     "n = -(1 + tan phi_r)(1 - h_o/z_o) must be negative): a wall this rough, a repose angle "
+                     "this steep or a section this wide lies outside EN 1991-4");
   }
   En1991Pressures p;
   if (z < h_o) {

@@ -52,6 +52,9 @@ struct ReferenceSetup {
   // the vertical wall (EN 1991-4 §5, its slenderness and discharge factors)
   // are absent; every row is a hopper row.
   bool vertical_wall = true;
+  // The config keys of EN 1991-4's expressions with their values and
+  // origins ("material.friction_angle = 30 (x.ini:8), ..."), for a refusal.
+  std::string en1991_inputs;
 };
 
 // Which unit weights the references take (DESIGN §2):
