@@ -3,6 +3,7 @@
 // config fragment of [ca] keys with a header comment saying what it was
 // fitted on and how well) and calibration.json (the fit's report).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -172,7 +173,10 @@ CalibrateKeys read_calibrate_keys(const io::Config& c) {
   k.resolution_deg = io::read_double(c.raw, "calibrate.resolution", 0.2);
   if (!(k.resolution_deg >= 1e-3 && k.resolution_deg <= 5.0))
     throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
-  k.band_height_m = io::read_double(c.raw, "calibrate.band_height", 4.0 * c.material.grain_diameter_m);
+  // The default, 4 d, is held to the wall height: a silo lower than 4 d (a
+  // very flat one) is averaged over its whole height.
+  k.band_height_m = io::read_double(c.raw, "calibrate.band_height",
+                                    std::min(4.0 * c.material.grain_diameter_m, c.silo.height_m));
   if (!(k.band_height_m > 0.0 && k.band_height_m <= c.silo.height_m))
     throw InputError(io::describe(c.raw, "calibrate.band_height") + ": must be in (0, silo.height] m");
   return k;

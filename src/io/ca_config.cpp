@@ -16,7 +16,10 @@ namespace {
 double lattice_friction(const RawConfig& raw, const char* key, double material_mu) {
   if (!has_key(raw, key)) return material_mu;
   const double deg = read_double(raw, key, 0.0);
-  if (!(deg >= 0.0 && deg <= 89.0)) throw InputError(describe(raw, key) + ": must be in [0, 89] degrees");
+  if (!(deg >= 0.0 && deg <= 89.0))
+    throw InputError(describe(raw, key) +
+                     ": must be in [0, 89] degrees (toward 90 deg the coefficient tan(phi) grows without "
+                     "bound)");
   return std::tan(deg_to_rad(deg));
 }
 

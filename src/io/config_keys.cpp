@@ -73,7 +73,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"calibrate.resolution",
        "the fitted angles' resolution (deg, default 0.2: the 32-run misfit is rough at ~1 deg)"},
       {"calibrate.band_height",
-       "the DEM's bands are averaged in groups to at least this height before the fit (m, default 4 d)"},
+       "the DEM's bands are averaged in groups to at least this height before the fit (m, default 4 d or "
+       "silo.height if lower)"},
       {"ensemble.runs", "stochastic CA runs (default 100)"},
       {"ensemble.quantiles", "\"0.05, 0.5, 0.95\" quantiles per layer"},
       {"ensemble.exact_runs",
