@@ -1,5 +1,5 @@
 # Runs the real binary: exit status and messages are the contract.
-silo_add_test(test_cli SOURCES test_cli.cpp test_validity.cpp test_ca_keys.cpp test_calibrate_cli.cpp test_compare_cli.cpp test_help.cpp test_bad_inputs.cpp LIBS silo::common silo::io)
+silo_add_test(test_cli SOURCES test_cli.cpp test_validity.cpp test_ca_keys.cpp test_calibrate_cli.cpp test_compare_cli.cpp test_help.cpp test_bad_inputs.cpp test_edges.cpp LIBS silo::common silo::io)
 add_dependencies(test_cli silo)
 # The install rules: the installed binary finds its plot script.
 add_test(NAME CliInstall.InstalledSiloPlots
