@@ -134,6 +134,10 @@ std::vector<Row> ca_rows() {
   rows.push_back({"six_supports/one_grain_wide", beads, "--set ca.supports=6 --set silo.side=0.00606"});
   rows.push_back({"six_supports/one_layer", beads, "--set ca.supports=6 --set ca.layers=1"});
   rows.push_back({"six_supports/polygon_1000", beads_polygon, "--set ca.supports=6"});
+  rows.push_back({"phi_w_89.9", beads, "--set material.wall_friction_angle=89.9", Expect::refused,
+                  "material.wall_friction_angle = 89.9"});
+  rows.push_back(
+      {"phi_w_89.9_slender", beads, "--set material.wall_friction_angle=89.9 --set silo.height=1"});
   rows.push_back({"heap/repose_89.9", beads, "--set ca.surface=heap --set material.repose_angle=89.9",
                   Expect::refused, "material.repose_angle = 89.9"});
   // A slender wall, but one layer fills it squat: refused after the sweep, before any file.
@@ -242,6 +246,10 @@ std::vector<Row> check_rows() {
       // `silo ca` runs on every config, so check holds the lattice's limit too.
       {"phi_89.9", beads, "--set material.friction_angle=89.9", Expect::refused,
        "material.friction_angle = 89.9"},
+      // EN 1991-4's squat expressions need h_o < z_o; a slender silo takes the slender ones.
+      {"phi_w_89.9", beads, "--set material.wall_friction_angle=89.9", Expect::refused,
+       "material.wall_friction_angle = 89.9"},
+      {"phi_w_89.9_slender", beads, "--set material.wall_friction_angle=89.9 --set silo.height=1"},
       {"ca_mu_w_0", beads, "--set ca.wall=smooth --set ca.wall_friction_angle=0"},
       {"dem_mu_0", beads, "--set dem.friction=0 --set dem.wall_friction=0"},
       {"one_grain_wide", beads, "--set silo.side=0.00606"},
