@@ -179,7 +179,7 @@ Footprint deposit_footprint(const Config& c, const DepositSetup& s) {
                           4.0 * sizeof(double) + 3.0 * 3.0 * sizeof(double) + 2.0 + sizeof(std::int32_t);
   Footprint f;
   f.model = "the deposition";
-  f.bytes = 1.25 * kSlack * sphere_B * (grains + wall);  // grown by push_back
+  f.bytes = kSlack * sphere_B * (grains + wall);
   f.detail = sci(grains) + " grains and " + sci(wall) + " wall spheres x " + sci(sphere_B) + " B";
   f.remedy = "Fewer " + describe(c.raw, "deposit.grains") + ", a lower " +
              describe(c.raw, "deposit.fill_height") + " or coarser grains reduce it.";

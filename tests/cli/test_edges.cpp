@@ -255,9 +255,9 @@ std::vector<Row> check_rows() {
       {"one_grain_wide", beads, "--set silo.side=0.00606"},
       {"one_layer", beads, "--set ca.layers=1"},
       {"flat", beads, "--set silo.side=2 --set silo.height=0.01"},
-      // 200 m of 6 mm grains: 1.3e9 lattice sites a layer, beyond the CA's memory bound.
+      // 200 m of 6 mm grains: 1.3e9 lattice sites a layer, beyond the lattice's 32-bit cell indices.
       {"flat_200m", beads, "--set silo.side=200 --set silo.height=0.01", Expect::refused,
-       "material.grain_diameter = 0.006", "lattice sites per layer exceed the 2e8"},
+       "material.grain_diameter = 0.006", "lattice sites per layer exceed the 1e9"},
       {"slender", beads, "--set silo.side=0.01 --set silo.height=200"},
       {"polygon_1000", beads_polygon, ""},
       {"radius_ratio_10", dep, "--set deposit.r_min=0.00005 --set deposit.r_max=0.0005"},
