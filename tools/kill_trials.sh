@@ -46,7 +46,7 @@ cat >"$work/compare.ini" <<'EOF'
 shape = circle
 diameter = 0.11
 segments = 32
-height = 0.2
+height = 0.18
 [material]
 grain_diameter = 0.006
 density = 1150

@@ -102,32 +102,44 @@ std::vector<Row> janssen_rows() {
   };
 }
 
+// Adds rows named `name_prefix` + name with `args_prefix` before their
+// options: one command's variant (a rule, a wall) of the shared rows.
+struct Adder {
+  std::vector<Row>& rows;
+  std::string name_prefix, args_prefix;
+  void operator()(const std::string& name, const std::string& config, const std::string& args,
+                  Expect e = Expect::ok, const std::string& names = "",
+                  const std::string& origin = "(--set)") const {
+    rows.push_back({name_prefix + name, config, args_prefix + args, e, names, origin});
+  }
+};
+
+// The edges every automaton command (ca, ensemble) meets on the bead bin.
+void automaton_rows(const Adder& add) {
+  add("phi_0", beads, "--set ca.friction_angle=0");
+  add("phi_89.9", beads, "--set material.friction_angle=89.9", Expect::refused,
+      "material.friction_angle = 89.9");
+  add("one_grain_wide", beads, "--set silo.side=0.00606");
+  add("slot_one_grain_wide", beads_slot, "");
+  add("one_layer", beads, "--set ca.layers=1");
+  add("flat", beads, "--set silo.side=1 --set silo.height=0.01");
+  add("slender", beads, "--set silo.side=0.05 --set silo.height=20");
+  add("polygon_1000", beads_polygon, "");
+}
+
 std::vector<Row> ca_rows() {
   std::vector<Row> rows;
   for (const char* rule : {"normal", "friction", "random", "qmodel"}) {
-    const std::string r = std::string("--set ca.rule=") + rule + " ";
-    const std::string n = std::string(rule) + "/";
-    auto add = [&](const std::string& name, const std::string& config, const std::string& args,
-                   Expect e = Expect::ok, const std::string& names = "") {
-      rows.push_back({n + name, config, r + args, e, names});
-    };
-    add("phi_0", beads, "--set ca.friction_angle=0");
-    add("phi_89.9", beads, "--set material.friction_angle=89.9", Expect::refused,
-        "material.friction_angle = 89.9");
+    const Adder add{rows, std::string(rule) + "/", std::string("--set ca.rule=") + rule + " "};
+    automaton_rows(add);
     add("ca_phi_89.9", beads, "--set ca.friction_angle=89.9", Expect::refused, "ca.friction_angle = 89.9");
-    add("one_grain_wide", beads, "--set silo.side=0.00606");
-    add("slot_one_grain_wide", beads_slot, "");
-    add("one_layer", beads, "--set ca.layers=1");
-    add("flat", beads, "--set silo.side=1 --set silo.height=0.01");
-    add("slender", beads, "--set silo.side=0.05 --set silo.height=20");
-    add("polygon_1000", beads_polygon, "");
     if (std::string(rule) == "qmodel") continue;  // the q-model takes no smooth wall
+    // A smooth wall no rougher than frictionless grains: mu_w = 0 under the shared rows.
+    const Adder smooth{rows, add.name_prefix + "smooth_mu_w_0/",
+                       add.args_prefix + "--set ca.wall=smooth --set ca.wall_friction_angle=0 "};
+    automaton_rows(smooth);
     const std::string s = "--set ca.wall=smooth ";
-    add("smooth/phi_0_mu_w_0", beads, s + "--set ca.friction_angle=0 --set ca.wall_friction_angle=0");
-    add("smooth/mu_w_0", beads, s + "--set ca.wall_friction_angle=0");
     add("smooth/one_grain_wide", beads, s + "--set silo.side=0.00606");
-    add("smooth/one_layer", beads, s + "--set ca.layers=1");
-    add("smooth/flat", beads, s + "--set silo.side=1 --set silo.height=0.01");
     add("smooth/slender", beads, s + "--set silo.side=0.05 --set silo.height=20");
     add("smooth/polygon_1000", beads_polygon, s);
   }
@@ -150,23 +162,9 @@ std::vector<Row> ca_rows() {
 
 std::vector<Row> ensemble_rows() {
   std::vector<Row> rows;
-  for (const char* rule : {"random", "qmodel"}) {
-    const std::string r = std::string("--set ensemble.runs=4 --set ca.rule=") + rule + " ";
-    const std::string n = std::string(rule) + "/";
-    auto add = [&](const std::string& name, const std::string& config, const std::string& args,
-                   Expect e = Expect::ok, const std::string& names = "") {
-      rows.push_back({n + name, config, r + args, e, names});
-    };
-    add("phi_0", beads, "--set ca.friction_angle=0");
-    add("phi_89.9", beads, "--set material.friction_angle=89.9", Expect::refused,
-        "material.friction_angle = 89.9");
-    add("one_grain_wide", beads, "--set silo.side=0.00606");
-    add("slot_one_grain_wide", beads_slot, "");
-    add("one_layer", beads, "--set ca.layers=1");
-    add("flat", beads, "--set silo.side=1 --set silo.height=0.01");
-    add("slender", beads, "--set silo.side=0.05 --set silo.height=20");
-    add("polygon_1000", beads_polygon, "");
-  }
+  for (const char* rule : {"random", "qmodel"})
+    automaton_rows(
+        {rows, std::string(rule) + "/", std::string("--set ensemble.runs=4 --set ca.rule=") + rule + " "});
   rows.push_back({"random/smooth/mu_w_0", beads,
                   "--set ensemble.runs=4 --set ca.wall=smooth --set ca.wall_friction_angle=0"});
   return rows;
@@ -175,13 +173,7 @@ std::vector<Row> ensemble_rows() {
 std::vector<Row> deposit_rows() {
   std::vector<Row> rows;
   for (const char* wall : {"spheres", "planes"}) {
-    const std::string w = std::string("--set deposit.wall=") + wall + " ";
-    const std::string n = std::string(wall) + "/";
-    auto add = [&](const std::string& name, const std::string& config, const std::string& args,
-                   Expect e = Expect::ok, const std::string& names = "",
-                   const std::string& origin = "(--set)") {
-      rows.push_back({n + name, config, w + args, e, names, origin});
-    };
+    const Adder add{rows, std::string(wall) + "/", std::string("--set deposit.wall=") + wall + " "};
     add("phi_0", dep, "--set material.friction_angle=0", Expect::refused, "material.friction_angle = 0");
     add("phi_89.9", dep, "--set material.friction_angle=89.9");
     add("phi_89.9_frictionless", dep, "--set material.friction_angle=89.9 --set deposit.friction=false");
