@@ -52,9 +52,8 @@ runs = [
     ('ensemble', ['--config', wheat, '--set', 'ensemble.runs=8', '--set', 'ca.layers=100', '--set', 'material.grain_diameter=0.01', '--threads', '2'],
      ['--config', beads, '--set', 'ensemble.runs=2000', '--set', 'ca.layers=3000', '--threads', '2']),
     ('deposit', ['--config', beads, '--set', 'deposit.grains=50000'], ['--config', beads, '--set', 'deposit.grains=200000']),
-    ('dem', ['--config', box, '--set', 'dem.grains=20000', '--threads', '2', '--allow-unsettled'],
-     ['--config', box, '--set', 'dem.grains=60000', '--set', 'dem.max_time=0.002', '--threads', '2',
-      '--allow-unsettled']),
+    # A settled bed: a bed still falling from its lattice has half the lists.
+    ('dem', ['--config', box, '--set', 'dem.grains=20000', '--threads', '2', '--allow-unsettled'], None),
 ]
 tiny = {'ca': ['--config', wheat, '--set', 'ca.layers=2', '--set', 'silo.diameter=0.1'],
         'ensemble': ['--config', beads, '--set', 'ensemble.runs=2', '--set', 'ca.layers=2', '--threads', '2'],

@@ -138,11 +138,11 @@ Footprint ca_footprint(const Config& c, const CaSetup& s, const EnsembleSetup* e
   f.remedy =
       "A coarser " + describe(c.raw, "material.grain_diameter") + " or a smaller section reduces the lattice";
   const std::string lattice_text = sci(sites) + " sites a layer x (" + sci(lattice_B / sites) +
-                                   " B lattice + " + sci(sweep_B / sites) + " B a sweep)";
+                                   " B lattice + " + sci(sweep_B / sites) + " B a sweep";
   if (!ensemble) {
     const double floor_B = 2.0 * sizeof(ca::FloorLoad) * sites;  // grown by push_back: the last copy
     f.bytes = kSlack * (lattice_B + sweep_B + run_B + floor_B);
-    f.detail = lattice_text + ", " + sci(layers) + " layers";
+    f.detail = lattice_text + " + " + sci(floor_B / sites) + " B floor loads), " + sci(layers) + " layers";
     f.remedy += "; fewer ca.layers shortens the profile.";
     return f;
   }
@@ -150,9 +150,9 @@ Footprint ca_footprint(const Config& c, const CaSetup& s, const EnsembleSetup* e
   const double kept = std::min<double>(ensemble->runs, ensemble->exact_runs);
   const double stats_B = 3.0 * layers * kept * sizeof(double);  // exact quantiles keep every value
   f.bytes = kSlack * (lattice_B + threads * (sweep_B + run_B) + batch * run_B + stats_B);
-  f.detail = lattice_text + " on " + std::to_string(threads) + " threads, and " + sci(layers) + " layers x " +
-             sci(kept) + " runs x 3 quantities x 8 B of exact quantiles (" + format_bytes(kSlack * stats_B) +
-             ")";
+  f.detail = lattice_text + ") on " + std::to_string(threads) + " threads, and " + sci(layers) +
+             " layers x " + sci(kept) + " runs x 3 quantities x 8 B of exact quantiles (" +
+             format_bytes(kSlack * stats_B) + ")";
   f.remedy += "; fewer " + describe(c.raw, "ensemble.runs") + " or a smaller " +
               describe(c.raw, "ensemble.exact_runs") +
               " (quantiles from a sketch beyond it) shrinks the statistics.";
