@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "silo/common/rng.hpp"
+#include "silo/common/target_clones.hpp"
 
 namespace silo::ca {
 
@@ -21,9 +22,8 @@ using f64x4 = double __attribute__((vector_size(32)));
 
 // Vector extensions lower to the clone's instruction set (two SSE2 halves
 // in the default clone); every clone makes the same integers.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void fill_block(std::uint64_t (&state)[4][4],
-                                                                             double* r0, double* r1,
-                                                                             double* r2, int n) {
+SILO_TARGET_CLONES("avx512f", "avx2", "default")
+void fill_block(std::uint64_t (&state)[4][4], double* r0, double* r1, double* r2, int n) {
   u64x4 s[4];
   std::memcpy(s, state, sizeof s);
   double* r[3] = {r0, r1, r2};

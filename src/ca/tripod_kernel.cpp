@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include "silo/common/target_clones.hpp"
 
 namespace silo::ca {
 
@@ -39,8 +40,9 @@ namespace {
 // iteration cannot hide (Zen 1's reorder window holds a fraction of an
 // iteration); two interleaved chains took 30 instead of 36 ns a site there.
 // 16-bit lanes (four chains) were no faster.
-__attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_block(
-    const TripodKernel& kernel, const TripodKernel::Loads& in, TripodKernel::Block& b, int n, int counted) {
+SILO_TARGET_CLONES("avx512f", "avx2", "default")
+int first_draws_block(const TripodKernel& kernel, const TripodKernel::Loads& in, TripodKernel::Block& b,
+                      int n, int counted) {
   const TripodKernel k = kernel;  // a local copy: no aliasing with the stores into b
   const double* __restrict load_x = in.x;
   const double* __restrict load_y = in.y;
@@ -59,7 +61,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) int first_draws_blo
       for (int x = 0; x < 3; ++x) b.f[m][x][i] = k.force(m, x, am, tm);
     }
     b.accepted[i] = ok ? 1.0 : 0.0;
-    rejected += ok | (i >= counted) ? 0 : 1;
+    rejected += (ok | (i >= counted)) ? 0 : 1;
   }
   return static_cast<int>(rejected);
 }
@@ -85,7 +87,7 @@ template <RunMode mode>
     s2[i] = ok ? a[2] : 0.0;
     pulling += ok ? 0 : 1;
     if constexpr (mode != RunMode::dense) {
-      loaded += (w != 0.0) | (fx != 0.0) | (fy != 0.0) | (fz != 0.0) ? 1 : 0;
+      loaded += ((w != 0.0) | (fx != 0.0) | (fy != 0.0) | (fz != 0.0)) ? 1 : 0;
       weighted += w != 0.0 ? 1 : 0;
     }
   }
@@ -93,9 +95,10 @@ template <RunMode mode>
   return {pulling, loaded, weighted};
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) TripodKernel::RunCounts frictionless_run_block(
-    const TripodKernel& k, const double* x, const double* y, const double* z, const std::int32_t* appear,
-    int layer, double w_full, int n, double* s0, double* s1, double* s2) {
+SILO_TARGET_CLONES("avx512f", "avx2", "default")
+TripodKernel::RunCounts frictionless_run_block(const TripodKernel& k, const double* x, const double* y,
+                                               const double* z, const std::int32_t* appear, int layer,
+                                               double w_full, int n, double* s0, double* s1, double* s2) {
   if (appear != nullptr)
     return frictionless_loop<RunMode::heap>(k, x, y, z, appear, layer, w_full, n, s0, s1, s2);
   if (w_full == 0.0)

@@ -20,6 +20,7 @@
 
 #include "contact_kernel.hpp"
 #include "pair_arrays.hpp"
+#include "silo/common/target_clones.hpp"
 #include "silo/dem/particles.hpp"
 
 namespace silo::dem {
@@ -69,8 +70,8 @@ struct HitResult {
 // AVX2 and chosen at run time where the CPU has it: the same 2-lane
 // operations (no FMA: -ffp-contract=off, and no wider lanes), so the same
 // bits, but with three-operand instructions (fewer register copies).
-[[gnu::target_clones("avx2", "default")]] std::uint32_t block(const PairArrays& a, std::size_t i0,
-                                                              std::size_t i1) {
+SILO_TARGET_CLONES("avx2", "default")
+std::uint32_t block(const PairArrays& a, std::size_t i0, std::size_t i1) {
   std::uint32_t hit_e[kMaxPairRow], hit_row[kMaxPairRow], row_hits[kBlockRows + 1];
   HitResult res[kMaxPairRow];
   std::uint32_t nh = 0;

@@ -44,8 +44,7 @@ Inserter::Inserter(const geometry::SiloSection& section, double height_m, double
       r_m_(sizes_.max_radius_m()),
       rho_(rho_kg_m3),
       total_(p.grains),
-      v0_(p.insert_speed_m_s),
-      dt_s_(dt_s) {
+      v0_(p.insert_speed_m_s) {
   // One size: the volume of the diameter d as always; else the distribution's mean.
   const double v_grain =
       sizes_.one_size() ? pi * (2 * r_m_) * (2 * r_m_) * (2 * r_m_) / 6.0 : sizes_.mean_volume_m3();

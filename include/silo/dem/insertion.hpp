@@ -76,7 +76,7 @@ class Inserter {
   double rate_ = 0.0;                      // grains/s
   double area_m2_ = 0.0, grain_kg_ = 0.0;  // insertion region's area, one grain's mass
   std::uint64_t total_ = 0;
-  double z_top_m_ = 0.0, slab_m_ = 0.0, v0_ = 0.0, dt_s_ = 0.0;
+  double z_top_m_ = 0.0, slab_m_ = 0.0, v0_ = 0.0;
   std::uint64_t batch_steps_ = 1;
 };
 
