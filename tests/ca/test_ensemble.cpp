@@ -193,7 +193,8 @@ TEST(Ensemble, QuantileColumnsAreTheOrderStatisticsOfTheRuns) {
 }
 
 // Runs are merged in run order, so the statistics do not depend on how many
-// threads computed them: bit for bit.
+// threads computed them: bit for bit. Three threads on two cores
+// oversubscribe, so the runs finish out of order.
 TEST(Ensemble, BitIdenticalForAnyThreadCount) {
   const Lattice lat = small_lattice();
   const CaParams p = random_params();
@@ -211,8 +212,11 @@ TEST(Ensemble, BitIdenticalForAnyThreadCount) {
   };
   const EnsembleResult one = on_threads(1);
   expect_same(one, on_threads(2));
+  expect_same(one, on_threads(3));
   e.exact_runs = 4;  // the sketch's quantiles too
-  expect_same(on_threads(1), on_threads(2));
+  const EnsembleResult sketched = on_threads(1);
+  expect_same(sketched, on_threads(2));
+  expect_same(sketched, on_threads(3));
   // the band is a band: q05 <= mean-ish <= q95 <= max in the deep layers
   const auto& q95 = one.profile.extra_columns.at("p_h_q95_Pa");
   const auto& q05 = one.profile.extra_columns.at("p_h_q05_Pa");

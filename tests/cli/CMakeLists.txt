@@ -1,6 +1,10 @@
 # Runs the real binary: exit status and messages are the contract.
 silo_add_test(test_cli SOURCES test_cli.cpp test_validity.cpp test_ca_keys.cpp test_calibrate_cli.cpp test_compare_cli.cpp test_help.cpp test_bad_inputs.cpp LIBS silo::common silo::io)
 add_dependencies(test_cli silo)
+# Every command with --threads on 1, 2 and 3 threads: the same files. Its own
+# executable, so that tools/tsan.sh builds it without the rest of the CLI's.
+silo_add_test(test_cli_threads SOURCES test_threads_cli.cpp LIBS silo::common silo::io nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_threads silo)
 # The install rules: the installed binary finds its plot script.
 add_test(NAME CliInstall.InstalledSiloPlots
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test

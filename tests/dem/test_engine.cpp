@@ -313,9 +313,12 @@ TEST(Engine, DeterministicRunToRunAndAcrossThreadCounts) {
   const auto a = run_column(1);
   const auto b = run_column(1);
   const auto c = run_column(2);
+  const auto d = run_column(3);  // more threads than this machine's two cores
   ASSERT_EQ(a.size(), c.size());
+  ASSERT_EQ(a.size(), d.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.data(), d.data(), a.size() * sizeof(double)), 0);
   // The 2-lane Hooke pair pass (steps without recording or rolling) gives
   // the scalar pass's bits.
   const auto s1 = run_column(1, 0.0, true);
@@ -324,7 +327,9 @@ TEST(Engine, DeterministicRunToRunAndAcrossThreadCounts) {
   // entry like the tangential one: still bit-identical, and it does act.
   const auto r1 = run_column(1, 0.2);
   const auto r2 = run_column(2, 0.2);
+  const auto r3 = run_column(3, 0.2);
   EXPECT_EQ(std::memcmp(r1.data(), r2.data(), r1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(r1.data(), r3.data(), r1.size() * sizeof(double)), 0);
   EXPECT_NE(std::memcmp(r1.data(), a.data(), a.size() * sizeof(double)), 0);
 }
 

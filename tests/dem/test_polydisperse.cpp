@@ -250,8 +250,11 @@ std::vector<double> bidisperse_lattice(int threads) {
 TEST(Polydisperse, BitIdenticalAcrossThreadCounts) {
   const auto a = bidisperse_lattice(1);
   const auto b = bidisperse_lattice(2);
+  const auto c = bidisperse_lattice(3);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
   omp_set_num_threads(1);
 }
 
