@@ -14,6 +14,7 @@ option(SILO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SILO_BUILD_TESTS "Build the test suite" ON)
 option(SILO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SILO_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; tools/fuzz.sh)" OFF)
+option(SILO_TSAN "Build with -fsanitize=thread (clang and LLVM's libomp; tools/tsan.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
@@ -41,6 +42,26 @@ if(SILO_FUZZ)
     message(FATAL_ERROR "SILO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   target_compile_options(silo_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+# ThreadSanitizer (tools/tsan.sh). TSan sees OpenMP's barriers, locks and
+# reductions only through LLVM's libomp, whose OMPT interface loads Archer
+# (libarcher.so) into a TSan-instrumented program; with GCC's libgomp, whose
+# futex barriers TSan cannot see, it reports false races. So: clang, linking
+# libomp. It excludes ASan (one sanitizer runtime a process).
+if(SILO_TSAN)
+  if(SILO_SANITIZE OR SILO_FUZZ)
+    message(FATAL_ERROR "SILO_TSAN cannot be combined with SILO_SANITIZE or SILO_FUZZ (one sanitizer runtime)")
+  endif()
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SILO_TSAN needs clang and LLVM's libomp (libgomp gives TSan false races): "
+      "configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT OpenMP_CXX_LIB_NAMES MATCHES "^(omp|iomp5)(;|$)")
+    message(FATAL_ERROR "SILO_TSAN needs LLVM's libomp, but OpenMP links '${OpenMP_CXX_LIB_NAMES}' "
+      "(libgomp gives TSan false races; Debian: libomp-14-dev)")
+  endif()
+  target_compile_options(silo_warnings INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(silo_warnings INTERFACE -fsanitize=thread)
 endif()
 
 add_subdirectory(src/common)
