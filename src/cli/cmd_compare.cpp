@@ -252,22 +252,23 @@ void print_table(const std::vector<Entry>& models, const nlohmann::json& per, co
 // sites x layers updates at the rates of this machine, loaded: `normal`
 // ~1e8 a second; `random` on the rough wall ~3e7 a thread; the calibrated
 // CA, `random` on the smooth wall, whose wall sites draw one at a time,
-// ~3e6 a thread. The deposition and the DEM: their grain budgets.
+// ~3e6 a thread. The budget is in core-seconds, whatever --threads says: the
+// scales, and so the files, must not depend on the thread count (more
+// threads finish sooner). The deposition and the DEM: their grain budgets.
 struct Scales {
   double ca = 1, ensemble = 1, calibrated = 1, deposit = 1, dem = 1;
   double n_fill = 0;  // grains filling the real silo
 };
 
-Scales scales(const CommonOptions& opts, const io::Config& c, const Budget& b) {
+Scales scales(const io::Config& c, const Budget& b) {
   const double d = c.material.grain_diameter_m;
   const double h = d * std::sqrt(2.0 / 3.0);
   const double updates = c.silo.section.area_m2() / (0.866 * d * d) * (c.silo.height_m / h);
-  const double threads = worker_threads(opts);
   const double share = b.ca_seconds / 3.0, runs_n = b.ensemble_runs;
   Scales sc;
   sc.ca = scale_for(updates / 1e8, share);
-  sc.ensemble = scale_for(updates * runs_n / (3e7 * threads), share);
-  sc.calibrated = scale_for(updates * runs_n / (3e6 * threads), share);
+  sc.ensemble = scale_for(updates * runs_n / 3e7, share);
+  sc.calibrated = scale_for(updates * runs_n / 3e6, share);
   sc.n_fill = grains_to_fill(c);
   sc.deposit = scale_for(sc.n_fill, double(b.deposit_grains));
   sc.dem = scale_for(sc.n_fill, double(b.dem_grains));
@@ -412,7 +413,7 @@ int run_compare(const CommonOptions& opts) {
   io::require_flat_floor(c, "silo compare (its CA and deposition model)");
   const Budget b = read_budget(c);
   check_calibration_file(c);
-  const Scales sc = scales(opts, c, b);
+  const Scales sc = scales(c, b);
   require_models_memory(opts, c, sc, b);
   io::ensure_output_dir(opts.out_dir);
 

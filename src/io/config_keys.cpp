@@ -64,7 +64,8 @@ const std::vector<KeyInfo>& known_keys() {
        "grains of the DEM's silo: a larger silo runs geometrically similar (default 20000)"},
       {"compare.deposit_grains", "grains of the deposition's silo, likewise (default 20000)"},
       {"compare.ca_seconds",
-       "the CA's time budget, all its models: a larger silo runs geometrically similar (s, default 4)"},
+       "the CA's time budget, all its models, in core-seconds: a larger silo runs geometrically similar (s, "
+       "default 4)"},
       {"compare.calibration",
        "a calibration.ini of silo calibrate for the calibrated CA (default: fit it to the DEM)"},
       {"compare.ensemble_runs", "runs of the comparison's ensemble (default 32)"},
