@@ -23,10 +23,7 @@
 
 #include "run_silo.hpp"
 
-using silo::test::run_silo;
-using silo::test::scratch_dir;
-using silo::test::slurp_file;
-using silo::test::write_config;
+using namespace silo::test;
 
 namespace {
 
