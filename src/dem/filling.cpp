@@ -7,6 +7,7 @@
 #include "silo/common/rng.hpp"
 
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 
 namespace silo::dem {
 namespace {
@@ -66,7 +67,7 @@ Particles lattice_grains(const geometry::SiloSection& section, double height_m, 
       }
   if (out.size() < p.grains)
     throw InputError("dem.grains = " + std::to_string(p.grains) + ": the lattice (spacing " +
-                     std::to_string(p.lattice_spacing_d) + " d) holds only " + std::to_string(capacity) +
+                     number_text(p.lattice_spacing_d, 6) + " d) holds only " + std::to_string(capacity) +
                      " grains below silo.height");
   return out;
 }
@@ -75,7 +76,7 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
                             const DemParams& p) {
   validate(p);
   if (p.discharge_at_s && silo.outlet.shape == geometry::OutletShape::none)
-    throw InputError("dem.discharge_at = " + std::to_string(*p.discharge_at_s) +
+    throw InputError("dem.discharge_at = " + number_text(*p.discharge_at_s, 6) +
                      " s: the silo has no outlet to open (silo.outlet_shape = none)");
   const RadiusDistribution sizes = grain_sizes(p, d_m);
   const double r = sizes.max_radius_m();
