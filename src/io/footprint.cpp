@@ -13,6 +13,7 @@
 #include "silo/ca/automaton.hpp"
 #include "silo/ca/lattice.hpp"
 #include "silo/common/layer_profile.hpp"
+#include "silo/common/text.hpp"
 #include "silo/dem/contact_law.hpp"
 
 namespace silo::io {
@@ -23,11 +24,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // and the arrays not counted (tools/memory_check.sh measures the rest).
 constexpr double kSlack = 1.1;
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string sci(double v) { return number_text(v, 3); }
 
 // First number of a /proc or /sys file's line that starts with `prefix`
 // (the whole file for an empty prefix); nullopt when absent or "max".
