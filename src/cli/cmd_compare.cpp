@@ -323,7 +323,7 @@ void require_models_memory(const CommonOptions& opts, const io::Config& c, const
   require_memory(opts, io::deposit_footprint(dep, io::read_deposit_setup(dep)));
   if (opts.no_dem) return;
   const io::Config dem = dem_config(c, sc);
-  require_memory(opts, io::dem_footprint(dem, io::read_dem_params(dem), worker_threads(opts)));
+  require_memory(opts, io::dem_footprint(dem, io::read_dem_params(dem)));
 }
 
 // The calibrated CA: compare.calibration's fragment, else one fitted now

@@ -281,7 +281,7 @@ io::RunResult run_dem_files(const CommonOptions& opts, const io::Config& c) {
     q.seed = opts.seed.value_or(1);
     return q;
   }();
-  require_memory(opts, io::dem_footprint(c, p, worker_threads(opts)));
+  require_memory(opts, io::dem_footprint(c, p));
   io::ensure_output_dir(opts.out_dir);
   if (opts.threads) omp_set_num_threads(*opts.threads);
   dem::SiloEngine built = build_engine(c, p);

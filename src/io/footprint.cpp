@@ -183,7 +183,7 @@ Footprint deposit_footprint(const Config& c, const DepositSetup& s) {
   return f;
 }
 
-Footprint dem_footprint(const Config& c, const dem::DemParams& p, int threads) {
+Footprint dem_footprint(const Config& c, const dem::DemParams& p) {
   const RadiusDistribution sizes = dem::grain_sizes(p, c.material.grain_diameter_m);
   const double grains = static_cast<double>(p.grains);
   const double r_max = sizes.max_radius_m(), r_min = sizes.min_radius_m();
@@ -211,7 +211,6 @@ Footprint dem_footprint(const Config& c, const dem::DemParams& p, int threads) {
   const double cell = std::max(cut, 1e-12);
   const double cells = std::ceil((hi.x() - lo.x()) / cell + 2.0) * std::ceil((hi.y() - lo.y()) / cell + 2.0) *
                        std::ceil((c.silo.height_m + c.silo.hopper_height_m) / cell + 2.0);
-  (void)threads;  // the force stage writes each entry once: no per-thread copies
   Footprint f;
   f.model = "the DEM";
   // The lists are sized exactly at each build (neighbours.cpp, fill_tight).

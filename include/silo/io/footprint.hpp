@@ -47,6 +47,8 @@ void require_memory(const Footprint& f, const MemoryLimit& limit);
 // One automaton run (ensemble = nullptr) or an ensemble of `threads` workers.
 Footprint ca_footprint(const Config& c, const CaSetup& s, const EnsembleSetup* ensemble, int threads);
 Footprint deposit_footprint(const Config& c, const DepositSetup& s);
-Footprint dem_footprint(const Config& c, const dem::DemParams& p, int threads);
+// The force stage writes each list entry once: no per-thread copies, so no
+// thread count.
+Footprint dem_footprint(const Config& c, const dem::DemParams& p);
 
 }  // namespace silo::io
