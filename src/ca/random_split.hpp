@@ -1,9 +1,10 @@
 #pragma once
-// The sampler of the `random` split on a tripod (three contacts): the
-// rejection loop and the interval algebra every tripod uses, and the
-// generic algebra for any contact set (Cramer's rule); tripod_kernel.hpp
-// has the cheaper algebra of the symmetric interior tripod, which the
-// automaton's hot loop uses with the same loop and intervals.
+// The sampler of the `random` split on a tripod (three contacts), written
+// once: the rejection loop, the interval algebra and the order of the
+// draws (draw_tripod), over an algebra of the no-tension conditions. The
+// generic algebra for any contact set (Cramer's rule) is here;
+// tripod_kernel.hpp has the cheaper algebra of the symmetric interior
+// tripod, which the automaton's hot loop evaluates with the same sampler.
 
 #include <algorithm>
 #include <cstdint>
@@ -130,49 +131,93 @@ template <class Draw>
   return false;
 }
 
-// The `random` split's sampler on three contacts (split_rules.hpp): j is the
-// contact with the smallest frictionless share; its no-tension condition
-// E_j >= 0 is the binding one and involves only tau_p, tau_q (p = j+1,
-// q = j+2). tau_p is drawn uniformly over the values for which some tau_q
-// satisfies it (E_j is linear in tau_q, so it is enough to try its two
-// limits), tau_q uniformly within what E_j then allows, tau_j within what
-// E_p and E_q allow. Every draw is admissible up to round-off and the cap;
-// at most max_tries (draw_until_accepted).
-inline bool random_tripod_draws(const Vec3& F, const ContactSet& c, Rng& rng, int max_tries, Vec3* f) {
-  const TripodLoad L(F, c);
-  const double cap2 = max_amplification * max_amplification * F.squaredNorm();
-  const double sg = c.orientation;
-  const double sP[3] = {sg * L.P[0], sg * L.P[1], sg * L.P[2]};
-  const int j = sP[0] <= sP[1] ? (sP[0] <= sP[2] ? 0 : 2) : (sP[1] <= sP[2] ? 1 : 2);
-  const int p = (j + 1) % 3, q = (j + 2) % 3;
-  // E_j = P_j + Q_j tau_p + R_j tau_q + S_j tau_p tau_q
-  // tau_p's admissible set does not depend on the draw: where E_j >= 0 for
-  // tau_q at one of its limits
+// c0 + c1 x: one no-tension condition as a line in the friction drawn next.
+struct Line {
+  double c0, c1;
+};
+
+// The `random` split's draw on three contacts, written once for every
+// tripod algebra. The contacts are taken in the draw's order: 0 is the
+// binding one (the smallest frictionless share), whose no-tension condition
+// involves only tau_1 and tau_2; then 1, then 2 (cyclically after 0). An
+// algebra `Al` gives, with a sign that makes >= 0 admissible:
+//   lo(k), hi(k)        the friction limits of contact k;
+//   binding_at(t2)      contact 0's condition as a line in tau_1, tau_2 = t2;
+//   binding_given(t1)   the same as a line in tau_2, tau_1 = t1;
+//   second(t2), third(t1)  contacts 1's and 2's as lines in tau_0;
+//   finish(ok, t0, t1, t2, lines, out)  the split's forces and its last
+//     checks (no tension up to round-off, the amplification cap).
+// tau_1 is drawn uniformly over the values for which some tau_2 satisfies
+// contact 0 (a line in tau_2, so its two limits are enough: first_set),
+// tau_2 within what contact 0 then allows, tau_0 within what 1 and 2 allow.
+// Branch-free, so that TripodKernel::first_draws vectorises it.
+template <class Al>
+[[gnu::always_inline]] inline OutsideGap first_set(const Al& al) {
   double cl1, ch1, cl2, ch2;
-  const auto Ej_refused = [&](double tq, double& cl, double& ch) {
-    refused_end(sg * (L.P[j] + L.R[j] * tq), sg * (L.Q[j] + L.S[j] * tq), c.tau_lo[p], c.tau_hi[p], cl, ch);
-  };
-  Ej_refused(c.tau_lo[q], cl1, ch1);
-  Ej_refused(c.tau_hi[q], cl2, ch2);
-  const OutsideGap set_p(c.tau_lo[p], c.tau_hi[p], cl1, ch1, cl2, ch2);
-  if (!(set_p.len > 0.0)) return false;
-  return draw_until_accepted(rng, max_tries, [&](double r0, double r1, double r2) {
+  const Line at_lo = al.binding_at(al.lo(2)), at_hi = al.binding_at(al.hi(2));
+  refused_end(at_lo.c0, at_lo.c1, al.lo(1), al.hi(1), cl1, ch1);
+  refused_end(at_hi.c0, at_hi.c1, al.lo(1), al.hi(1), cl2, ch2);
+  return OutsideGap(al.lo(1), al.hi(1), cl1, ch1, cl2, ch2);
+}
+template <class Al, class Out>
+[[gnu::always_inline]] inline bool draw_tripod(const Al& al, const OutsideGap& set1, double r0, double r1,
+                                               double r2, Out& out) {
+  const double t1 = set1.uniform(r0);
+  const Line bind = al.binding_given(t1);
+  double lo = al.lo(2), hi = al.hi(2);
+  bool ok = (set1.len > 0.0) & clip_linear(bind.c0, bind.c1, lo, hi);
+  const double t2 = uniform_in(r1, lo, hi);
+  const Line second = al.second(t2), third = al.third(t1);
+  lo = al.lo(0);
+  hi = al.hi(0);
+  clip_linear(second.c0, second.c1, lo, hi);
+  ok &= clip_linear(third.c0, third.c1, lo, hi);  // empty if the first clip left it empty
+  const double t0 = uniform_in(r2, lo, hi);
+  return al.finish(ok, t0, t1, t2, bind, second, third, out);
+}
+
+// The generic algebra (Cramer's rule on any tripod): j is the binding
+// contact, p = j+1 and q = j+2 the contacts drawn first and second;
+// E_j = P_j + Q_j tau_p + R_j tau_q + S_j tau_p tau_q.
+struct GenericTripod {
+  const ContactSet& c;
+  const TripodLoad& L;
+  double sg, cap2;
+  int j, p, q;
+  double lo(int k) const { return c.tau_lo[k == 0 ? j : k == 1 ? p : q]; }
+  double hi(int k) const { return c.tau_hi[k == 0 ? j : k == 1 ? p : q]; }
+  Line binding_at(double tq) const { return {sg * (L.P[j] + L.R[j] * tq), sg * (L.Q[j] + L.S[j] * tq)}; }
+  Line binding_given(double tp) const { return {sg * (L.P[j] + L.Q[j] * tp), sg * (L.R[j] + L.S[j] * tp)}; }
+  // E_p = P_p + Q_p tau_q + R_p tau_j + ..., E_q = P_q + Q_q tau_j + R_q tau_p + ...
+  Line second(double tq) const { return {sg * (L.P[p] + L.Q[p] * tq), sg * (L.R[p] + L.S[p] * tq)}; }
+  Line third(double tp) const { return {sg * (L.P[q] + L.R[q] * tp), sg * (L.Q[q] + L.S[q] * tp)}; }
+  bool finish(bool ok, double t0, double t1, double t2, const Line&, const Line&, const Line&,
+              Vec3* f) const {
+    if (!ok) return false;
     double tau[3];
-    tau[p] = set_p.uniform(r0);
-    double lo = c.tau_lo[q], hi = c.tau_hi[q];
-    if (!clip_linear(sg * (L.P[j] + L.Q[j] * tau[p]), sg * (L.R[j] + L.S[j] * tau[p]), lo, hi)) return false;
-    tau[q] = uniform_in(r1, lo, hi);
-    // E_p = P_p + Q_p tau_q + R_p tau_j + ..., E_q = P_q + Q_q tau_j + R_q tau_p + ...
-    lo = c.tau_lo[j];
-    hi = c.tau_hi[j];
-    if (!clip_linear(sg * (L.P[p] + L.Q[p] * tau[q]), sg * (L.R[p] + L.S[p] * tau[q]), lo, hi) ||
-        !clip_linear(sg * (L.P[q] + L.R[q] * tau[p]), sg * (L.Q[q] + L.S[q] * tau[p]), lo, hi))
-      return false;
-    tau[j] = uniform_in(r2, lo, hi);
+    tau[j] = t0;
+    tau[p] = t1;
+    tau[q] = t2;
     const double e[3] = {L.E(0, tau[1], tau[2]) * sg, L.E(1, tau[2], tau[0]) * sg,
                          L.E(2, tau[0], tau[1]) * sg};
     return accept_tripod(c, tau, tripod_det(c, tau) * sg, e, cap2, f);
-  });
+  }
+};
+
+// The `random` split's sampler on three contacts (split_rules.hpp), with
+// the generic algebra. Every draw is admissible up to round-off and the
+// cap; at most max_tries (draw_until_accepted).
+inline bool random_tripod_draws(const Vec3& F, const ContactSet& c, Rng& rng, int max_tries, Vec3* f) {
+  const TripodLoad L(F, c);
+  const double sg = c.orientation;
+  const double sP[3] = {sg * L.P[0], sg * L.P[1], sg * L.P[2]};
+  const int j = sP[0] <= sP[1] ? (sP[0] <= sP[2] ? 0 : 2) : (sP[1] <= sP[2] ? 1 : 2);
+  const GenericTripod al{c, L,           sg,         max_amplification * max_amplification * F.squaredNorm(),
+                         j, (j + 1) % 3, (j + 2) % 3};
+  const OutsideGap set1 = first_set(al);
+  if (!(set1.len > 0.0)) return false;
+  return draw_until_accepted(
+      rng, max_tries, [&](double r0, double r1, double r2) { return draw_tripod(al, set1, r0, r1, r2, f); });
 }
 
 }  // namespace silo::ca

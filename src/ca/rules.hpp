@@ -4,12 +4,13 @@
 // of one site and the sweep its interior runs take; RuleKernel lists them. The
 // sweep picks the struct once per run and visits it once per layer, so a
 // site's split is a direct call (no switch per site). rule_table() (the
-// words of `ca.rule`) is made from the same list.
+// words of `ca.rule`) is made from the same list, and a Rule is the place of
+// its struct in RuleKernel.
 //
-// Adding a rule: its value in `Rule` (split_rules.hpp, the name the other
-// modules use), its struct here, its alternative in RuleKernel, and a test.
+// Adding a rule: its struct here, its alternative in RuleKernel, and a test.
 
 #include <algorithm>
+#include <string_view>
 #include <variant>
 
 #include "silo/ca/automaton.hpp"
@@ -34,8 +35,8 @@ struct SplitState {
 // the sweep then takes Sweep::infeasible's fallbacks.
 struct NormalRule {
   static constexpr RuleInfo info{
-      "normal", Rule::normal,
-      "deterministic, frictionless (falls back to friction where tension would arise)"};
+      "normal", "deterministic, frictionless (falls back to friction where tension would arise)", false,
+      false};
   static constexpr Interior interior = Interior::frictionless_runs;
   static SplitResult split(const Vec3& F, const ContactSet& c, SplitState& s) {
     const SplitResult r = split_normal(F, c);
@@ -46,15 +47,15 @@ struct NormalRule {
 };
 
 struct FrictionRule {
-  static constexpr RuleInfo info{"friction", Rule::friction,
-                                 "deterministic, the seed's rule: friction at the full angle, min-max force"};
+  static constexpr RuleInfo info{
+      "friction", "deterministic, the seed's rule: friction at the full angle, min-max force", false, false};
   static constexpr Interior interior = Interior::site_by_site;
   static SplitResult split(const Vec3& F, const ContactSet& c, SplitState&) { return split_friction(F, c); }
 };
 
 struct RandomRule {
-  static constexpr RuleInfo info{"random", Rule::random,
-                                 "stochastic: random mobilised friction, exact equilibrium"};
+  static constexpr RuleInfo info{"random", "stochastic: random mobilised friction, exact equilibrium", true,
+                                 false};
   static constexpr Interior interior = Interior::random_blocks;
   static SplitResult split(const Vec3& F, const ContactSet& c, SplitState& s) {
     bool fell_back = false;
@@ -66,8 +67,8 @@ struct RandomRule {
 
 // Scalar and without friction limits: every split is taken as it is.
 struct QmodelRule {
-  static constexpr RuleInfo info{"qmodel", Rule::qmodel,
-                                 "scalar q-model of Coppersmith et al. (1996), for validation"};
+  static constexpr RuleInfo info{"qmodel", "scalar q-model of Coppersmith et al. (1996), for validation",
+                                 true, true};
   static constexpr Interior interior = Interior::site_by_site;
   static SplitResult split(const Vec3& F, const ContactSet& c, SplitState& s) {
     SplitResult r;
@@ -92,11 +93,15 @@ void for_each_rule(F&& f) {
   [&]<class... R>(std::variant<R...>*) { (f(R{}), ...); }(static_cast<RuleKernel*>(nullptr));
 }
 
-// The alternative whose id is `rule`.
+// Rule{} is the first alternative (automaton.hpp's default).
+static_assert(std::string_view(std::variant_alternative_t<0, RuleKernel>::info.word) == "normal");
+
+// The alternative at `rule`'s place.
 inline RuleKernel rule_kernel(Rule rule) {
   RuleKernel out;
+  int index = 0;
   for_each_rule([&](auto r) {
-    if (r.info.value == rule) out = r;
+    if (index++ == rule.index) out = r;
   });
   return out;
 }

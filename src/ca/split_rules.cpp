@@ -334,13 +334,18 @@ std::array<double, 3> qmodel_fractions(Rng& rng) {
 const std::vector<RuleInfo>& rule_table() {
   static const std::vector<RuleInfo> table = [] {
     std::vector<RuleInfo> t;
-    detail::for_each_rule([&](auto r) { t.push_back(r.info); });
+    detail::for_each_rule([&](auto r) {
+      t.push_back(r.info);
+      t.back().value = Rule{static_cast<int>(t.size()) - 1};
+    });
     return t;
   }();
   return table;
 }
 
 Rule parse_rule(const std::string& word) { return from_word(rule_table(), word, "ca.rule", "rule"); }
+
+const RuleInfo& info(Rule r) { return rule_table().at(static_cast<std::size_t>(r.index)); }
 
 const char* to_string(Rule r) { return word_of(rule_table(), r); }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The `random` split on the interior FCC tripod, written for the automaton's
-// hot loop (most sites of a silo are interior): the sampler of
-// random_split.hpp (its loop, draw order and intervals) in cheaper algebra;
-// a test checks that both give the same split from the same random bits.
+// hot loop (most sites of a silo are interior): the one sampler of
+// random_split.hpp (draw_tripod) over a cheaper algebra; a test checks that
+// both algebras give the same split from the same random bits.
 //
 // For the symmetric tripod the upward tangents are t_j = (e_z + cos(a) n_j) /
 // sin(a), so in the basis of the normals N^-1 t_j = g (1,1,1) + h e_j with
@@ -147,71 +147,82 @@ class TripodKernel {
     return max_amplification * max_amplification * (fx * fx + fy * fy + fz * fz);
   }
 
-  // What does not depend on the draw: the admissible set of tau_1, where
-  // G_0 >= 0 for tau_2 = -mu or +mu (G_0 = A + tau_1 B in either case).
+  // The interior tripod's algebra for draw_tripod (random_split.hpp), on
+  // the relabelled shares c (contact 0 binding): each G_j and det are linear
+  // in the tau drawn last, G_0 = A0 + tau_2 B0 once tau_1 is known,
+  // G_1 = A1 + tau_0 B1, G_2 = A2 + tau_0 B2 and det = D0 + tau_0 D1 once
+  // tau_2 is too; the clips use the same lines. Its output: relabelled
+  // magnitudes a and mobilised frictions tau.
+  struct Algebra {
+    double g, h, mu, c0, c1, c2, d01, d02, d12;
+    struct Out {
+      double cap2;
+      double *a, *tau;
+    };
+    [[gnu::always_inline]] double lo(int) const { return -mu; }
+    [[gnu::always_inline]] double hi(int) const { return mu; }
+    // G_0 = A + tau_1 (h A + g d01 e_2) for tau_2 = t2
+    [[gnu::always_inline]] Line binding_at(double t2) const {
+      const double e2 = 1.0 + h * t2, A = c0 * e2 + g * d02 * t2;
+      return {A, h * A + g * d01 * e2};
+    }
+    [[gnu::always_inline]] Line binding_given(double t1) const {
+      const double e1 = 1.0 + h * t1, A0 = c0 * e1 + g * d01 * t1;
+      return {A0, h * A0 + g * d02 * e1};
+    }
+    [[gnu::always_inline]] Line second(double t2) const {
+      const double e2 = 1.0 + h * t2, A1 = c1 * e2 + g * d12 * t2;
+      return {A1, h * A1 - g * d01 * e2};
+    }
+    [[gnu::always_inline]] Line third(double t1) const {
+      const double e1 = 1.0 + h * t1, A2 = c2 * e1 - g * d12 * t1;
+      return {A2, h * A2 - g * d02 * e1};
+    }
+    // One test for the three G_j and one for the three caps (every tau is
+    // finite, so are the G_j: min and max lose no nan that matters).
+    [[gnu::always_inline]] bool finish(bool ok, double t0, double t1, double t2, const Line& bind,
+                                       const Line& second, const Line& third, const Out& out) const {
+      const double e1 = 1.0 + h * t1, e2 = 1.0 + h * t2, e12 = e1 * e2;
+      const double D0 = e12 + g * (t1 * e2 + t2 * e1), D1 = h * D0 + g * e12;
+      const double det = D0 + t0 * D1;
+      const double G0 = bind.c0 + t2 * bind.c1, G1 = second.c0 + t0 * second.c1,
+                   G2 = third.c0 + t0 * third.c1;
+      ok &= (det > 0.0) & (std::min(std::min(G0, G1), G2) >= 0.0);
+      const double inv = 1.0 / det;
+      double* a = out.a;
+      a[0] = G0 * inv;
+      a[1] = G1 * inv;
+      a[2] = G2 * inv;
+      out.tau[0] = t0;
+      out.tau[1] = t1;
+      out.tau[2] = t2;
+      const double f2_0 = a[0] * a[0] * (1.0 + t0 * t0), f2_1 = a[1] * a[1] * (1.0 + t1 * t1),
+                   f2_2 = a[2] * a[2] * (1.0 + t2 * t2);
+      ok &= std::max(std::max(f2_0, f2_1), f2_2) <= out.cap2;
+      return ok;
+    }
+  };
+
+  // What does not depend on the draw: the algebra and the admissible set of
+  // tau_1 (first_set).
   struct Prep {
-    double c0, c1, c2, d01, d02, d12;
+    Algebra al;
     OutsideGap set1;
   };
   [[gnu::always_inline]] Prep prepare(const Relabel& rl) const {
     Prep p;
-    p.c0 = rl.c0;
-    p.c1 = rl.c1;
-    p.c2 = rl.c2;
-    p.d01 = p.c0 - p.c1;
-    p.d02 = p.c0 - p.c2;
-    p.d12 = p.c1 - p.c2;
-    const double g = g_, h = h_, mu = mu_;
-    const double em = 1.0 - h * mu, ep = 1.0 + h * mu;
-    const double Am = p.c0 * em - g * p.d02 * mu, Ap = p.c0 * ep + g * p.d02 * mu;
-    double cl1, ch1, cl2, ch2;
-    refused_end(Am, h * Am + g * p.d01 * em, -mu, mu, cl1, ch1);
-    refused_end(Ap, h * Ap + g * p.d01 * ep, -mu, mu, cl2, ch2);
-    p.set1 = OutsideGap(-mu, mu, cl1, ch1, cl2, ch2);
+    p.al = Algebra{g_, h_, mu_, rl.c0, rl.c1, rl.c2, rl.c0 - rl.c1, rl.c0 - rl.c2, rl.c1 - rl.c2};
+    p.set1 = first_set(p.al);
     return p;
   }
 
-  // One draw from three uniforms in [0, 1): relabelled magnitudes a and
-  // mobilised frictions tau; true if admissible (no tension, within the cap).
-  // tau_1 over its admissible set, tau_2 within G_0 >= 0, tau_0 within
-  // G_1 >= 0 (tau_2 fixed) and G_2 >= 0 (tau_1 fixed).
+  // One draw from three uniforms in [0, 1) (draw_tripod): relabelled
+  // magnitudes a and mobilised frictions tau; true if admissible (no
+  // tension, within the cap).
   [[gnu::always_inline]] bool draw(const Prep& p, double r0, double r1, double r2, double cap2, double* a,
                                    double* tau) const {
-    const double g = g_, h = h_, mu = mu_;
-    const double t1 = p.set1.uniform(r0);
-    const double e1 = 1.0 + h * t1;
-    // Each G_j and det are linear in the tau drawn last: G_0 = A0 + tau_2 B0
-    // once tau_1 is known, G_1 = A1 + tau_0 B1, G_2 = A2 + tau_0 B2 and
-    // det = D0 + tau_0 D1 once tau_2 is too; the clips use the same lines.
-    const double A0 = p.c0 * e1 + g * p.d01 * t1, B0 = h * A0 + g * p.d02 * e1;
-    double lo = -mu, hi = mu;
-    bool ok = (p.set1.len > 0.0) & clip_linear(A0, B0, lo, hi);
-    const double t2 = uniform_in(r1, lo, hi), e2 = 1.0 + h * t2;
-    const double G0 = A0 + t2 * B0;
-    const double A1 = p.c1 * e2 + g * p.d12 * t2, B1 = h * A1 - g * p.d01 * e2;
-    const double A2 = p.c2 * e1 - g * p.d12 * t1, B2 = h * A2 - g * p.d02 * e1;
-    lo = -mu;
-    hi = mu;
-    clip_linear(A1, B1, lo, hi);
-    ok &= clip_linear(A2, B2, lo, hi);  // empty if the first clip left it empty
-    const double e12 = e1 * e2;
-    const double D0 = e12 + g * (t1 * e2 + t2 * e1), D1 = h * D0 + g * e12;
-    const double t0 = uniform_in(r2, lo, hi);
-    const double det = D0 + t0 * D1, G1 = A1 + t0 * B1, G2 = A2 + t0 * B2;
-    // One test for the three G_j and one for the three caps (every tau is
-    // finite, so are the G_j: min and max lose no nan that matters)
-    ok &= (det > 0.0) & (std::min(std::min(G0, G1), G2) >= 0.0);
-    const double inv = 1.0 / det;
-    a[0] = G0 * inv;
-    a[1] = G1 * inv;
-    a[2] = G2 * inv;
-    tau[0] = t0;
-    tau[1] = t1;
-    tau[2] = t2;
-    const double f2_0 = a[0] * a[0] * (1.0 + t0 * t0), f2_1 = a[1] * a[1] * (1.0 + t1 * t1),
-                 f2_2 = a[2] * a[2] * (1.0 + t2 * t2);
-    ok &= std::max(std::max(f2_0, f2_1), f2_2) <= cap2;
-    return ok;
+    const Algebra::Out out{cap2, a, tau};
+    return draw_tripod(p.al, p.set1, r0, r1, r2, out);
   }
 
  private:

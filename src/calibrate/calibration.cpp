@@ -100,7 +100,7 @@ WallProfile run_model(const CaModel& model, const Knobs& knobs) {
   lo.in_layer_contacts = knobs.lateral_ratio > 0.0;
   const ca::Lattice lattice(*model.section, lo);
   ca::CaParams p = model.params;
-  p.rule = ca::Rule::random;
+  p.rule = ca::parse_rule("random");
   p.lateral_ratio = knobs.lateral_ratio;
   p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
   ca::EnsembleOptions eo;

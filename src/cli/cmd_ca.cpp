@@ -14,7 +14,7 @@ namespace silo::cli {
 namespace {
 
 io::CaInputs prepare(const CommonOptions& opts, const io::Config& c, bool ensemble) {
-  const io::CaSetup s = io::read_ca_setup(c, ensemble ? ca::Rule::random : ca::Rule::normal);
+  const io::CaSetup s = io::read_ca_setup(c, ensemble ? "random" : "normal");
   if (ensemble) {
     const io::EnsembleSetup e = io::read_ensemble_setup(c);
     require_memory(opts, io::ca_footprint(c, s, &e, worker_threads(opts)));

@@ -265,7 +265,7 @@ void print_calibration(const CommonOptions& opts, const calibrate::Calibration& 
 io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
   io::require_flat_floor(c, "the calibrated lattice automaton");
-  const io::CaSetup setup = io::read_ca_setup(c, ca::Rule::random);
+  const io::CaSetup setup = io::read_ca_setup(c, "random");
   const CalibrateKeys keys = read_calibrate_keys(c);
   io::ensure_output_dir(opts.out_dir);
 

@@ -182,7 +182,7 @@ void check_calibration_file(const io::Config& c) {
     throw InputError(io::describe(c.raw, "compare.calibration") +
                      ": no such file (a calibration.ini of silo calibrate)");
   merge_config_file(probe, file);
-  io::read_ca_setup(io::build_config(probe), ca::Rule::random);
+  io::read_ca_setup(io::build_config(probe), "random");
 }
 
 // The ensemble's band in the table: its lowest and highest p_h quantile.
@@ -318,8 +318,7 @@ void require_models_memory(const CommonOptions& opts, const io::Config& c, const
   const io::Config ca = scaled(c, sc.ca, {}), ens = ensemble_config(c, sc, b), dep = deposit_config(c, sc);
   require_memory(opts, io::ca_footprint(ca, io::read_ca_setup(ca), nullptr, 1));
   const io::EnsembleSetup e = io::read_ensemble_setup(ens);
-  require_memory(opts,
-                 io::ca_footprint(ens, io::read_ca_setup(ens, ca::Rule::random), &e, worker_threads(opts)));
+  require_memory(opts, io::ca_footprint(ens, io::read_ca_setup(ens, "random"), &e, worker_threads(opts)));
   require_memory(opts, io::deposit_footprint(dep, io::read_deposit_setup(dep)));
   if (opts.no_dem) return;
   const io::Config dem = dem_config(c, sc);

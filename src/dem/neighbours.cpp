@@ -164,6 +164,17 @@ void prefix(std::vector<std::uint32_t>& offset) {
   for (std::size_t i = 0; i + 1 < offset.size(); ++i) offset[i + 1] += offset[i];
 }
 
+// The row starts of a list built per grain: offset[i + 1] = count(i), counted
+// in parallel, then summed in order.
+template <class Count>
+void row_offsets(std::size_t n, std::vector<std::uint32_t>& offset, std::ptrdiff_t parallel_min,
+                 Count&& count) {
+  offset.assign(n + 1, 0);
+  for_each_grain(
+      n, [&](std::size_t i) { offset[i + 1] = count(i); }, parallel_min);
+  prefix(offset);
+}
+
 }  // namespace
 
 void CellGrid::coords(const Vec3& p, int& ix, int& iy, int& iz) const {
@@ -198,16 +209,11 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
   const std::vector<std::uint32_t> cell_start = sort_by_cell(p, grid, parallel_min);
 
   // Grain-grain rows: count, prefix, fill (each row in a fixed order).
-  l.offset.assign(n + 1, 0);
-  for_each_grain(
-      n,
-      [&](std::size_t i) {
-        std::uint32_t c = 0;
-        for_each_near(p, grid, cell_start, i, skin_m, [&](std::uint32_t) { ++c; });
-        l.offset[i + 1] = c;
-      },
-      parallel_min);
-  prefix(l.offset);
+  row_offsets(n, l.offset, parallel_min, [&](std::size_t i) {
+    std::uint32_t c = 0;
+    for_each_near(p, grid, cell_start, i, skin_m, [&](std::uint32_t) { ++c; });
+    return c;
+  });
   fill_tight(l.partner, l.offset[n], 0u);
   fill_tight(l.xi, l.offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.force, l.offset[n], Vec3(Vec3::Zero()));
@@ -245,16 +251,11 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
   const auto near_wall = [&](std::size_t i, std::size_t f) {
     return walls.distance(f, p.pos[i]) < p.radius[i] + skin_m;
   };
-  l.wall_offset.assign(n + 1, 0);
-  for_each_grain(
-      n,
-      [&](std::size_t i) {
-        std::uint32_t c = 0;
-        for (std::size_t f = 0; f < nf; ++f) c += near_wall(i, f) ? 1u : 0u;
-        l.wall_offset[i + 1] = c;
-      },
-      parallel_min);
-  prefix(l.wall_offset);
+  row_offsets(n, l.wall_offset, parallel_min, [&](std::size_t i) {
+    std::uint32_t c = 0;
+    for (std::size_t f = 0; f < nf; ++f) c += near_wall(i, f) ? 1u : 0u;
+    return c;
+  });
   fill_tight(l.wall_facet, l.wall_offset[n], 0u);
   fill_tight(l.wall_xi, l.wall_offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.wall_force, l.wall_offset[n], Vec3(Vec3::Zero()));

@@ -26,11 +26,11 @@ double lattice_friction(const RawConfig& raw, const char* key, double material_m
 
 }  // namespace
 
-CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
+CaSetup read_ca_setup(const Config& c, const char* default_rule) {
   const RawConfig& raw = c.raw;
   CaSetup s;
   try {
-    s.params.rule = ca::parse_rule(read_word(raw, "ca.rule", ca::to_string(default_rule)));
+    s.params.rule = ca::parse_rule(read_word(raw, "ca.rule", default_rule));
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + describe(raw, "ca.rule") + ")");
   }
@@ -58,8 +58,8 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
                                                                           : "material.wall_friction_angle") +
                      ": above the lattice's friction angle; a smooth wall rougher than the solid would shear "
                      "the solid, not the wall (use ca.wall = grains)");
-  if (s.params.rule == ca::Rule::qmodel && s.lattice.wall == ca::WallMode::smooth)
-    throw InputError(describe(raw, "ca.rule") + ": the scalar q-model needs ca.wall = grains");
+  if (ca::info(s.params.rule).scalar && s.lattice.wall == ca::WallMode::smooth)
+    throw InputError(describe(raw, "ca.rule") + ": a scalar rule needs ca.wall = grains");
   s.params.surface = read_keyword(raw, "ca.surface", ca_surface_words, ca::Surface::flat);
   const geometry::SiloSection& sec = c.silo.section;
   const Vec2 fill_point = sec.central_point();
@@ -79,8 +79,9 @@ CaSetup read_ca_setup(const Config& c, ca::Rule default_rule) {
   if (s.params.lateral_ratio > 0.0 && s.params.surface == ca::Surface::heap)
     throw InputError(describe(raw, "ca.lateral_ratio") +
                      ": not with ca.surface = heap (the lateral stress near a free slope is not the bed's)");
-  if (s.params.lateral_ratio > 0.0 && s.params.rule == ca::Rule::qmodel)
-    throw InputError(describe(raw, "ca.lateral_ratio") + ": the scalar q-model carries vertical loads only");
+  if (s.params.lateral_ratio > 0.0 && ca::info(s.params.rule).scalar)
+    throw InputError(describe(raw, "ca.lateral_ratio") + ": ca.rule = " + ca::to_string(s.params.rule) +
+                     " is scalar, it carries vertical loads only");
   s.lattice.in_layer_contacts = s.params.lateral_ratio > 0.0;
   const double mobilisation_R = read_double(raw, "ca.wall_mobilisation", 0.0);
   if (!(mobilisation_R >= 0.0 && mobilisation_R <= 100.0))

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "silo/common/error.hpp"
+#include "silo/io/config_words.hpp"
 #include "silo/io/output.hpp"
 #include "silo/io/summary.hpp"
 
@@ -39,8 +40,8 @@ nlohmann::json common_summary(const char* command, const CaInputs& in, const Ref
   const ca::Lattice& lat = in.lattice;
   s["ca"] = {{"rule", ca::to_string(st.params.rule)},
              {"supports", st.supports},
-             {"wall", st.lattice.wall == ca::WallMode::grains ? "grains" : "smooth"},
-             {"surface", st.params.surface == ca::Surface::flat ? "flat" : "heap"},
+             {"wall", word_of(ca_wall_words, st.lattice.wall)},
+             {"surface", word_of(ca_surface_words, st.params.surface)},
              {"periodic", st.lattice.periodic},
              {"lattice_mu", st.lattice.mu},
              {"lattice_mu_w", st.lattice.mu_w},
@@ -102,12 +103,16 @@ RunResult result_of(const CaInputs& in, LayerProfile prof, nlohmann::json s, con
 CaInputs prepare_ca(Config c, bool ensemble) {
   const auto t0 = std::chrono::steady_clock::now();
   require_flat_floor(c, "the lattice automaton");
-  CaSetup s = read_ca_setup(c, ensemble ? ca::Rule::random : ca::Rule::normal);
+  CaSetup s = read_ca_setup(c, ensemble ? "random" : "normal");
   if (ensemble) {
     read_ensemble_setup(c);
-    if (s.params.rule != ca::Rule::random && s.params.rule != ca::Rule::qmodel)
-      throw InputError(describe(c.raw, "ca.rule") +
-                       ": an ensemble needs a stochastic rule (random or qmodel); try --set ca.rule=random");
+    if (!ca::info(s.params.rule).stochastic) {
+      std::string words;
+      for (const auto& r : ca::rule_table())
+        if (r.stochastic) words += std::string(words.empty() ? "" : " or ") + r.word;
+      throw InputError(describe(c.raw, "ca.rule") + ": an ensemble needs a stochastic rule (" + words +
+                       "); try --set ca.rule=random");
+    }
   }
   ca::Lattice lat(c.silo.section, s.lattice);
   const double packing = carried_packing(c, lat, s.params);

@@ -1,6 +1,10 @@
 #include <algorithm>
 
+#include "silo/ca/split_rules.hpp"
+#include "silo/common/keywords.hpp"
+#include "silo/dem/contact_law.hpp"
 #include "silo/io/raw_config.hpp"
+#include "silo/reference/janssen.hpp"
 
 namespace silo::io {
 
@@ -36,10 +40,10 @@ const std::vector<KeyInfo>& known_keys() {
       {"material.wall_class", "EN 1991-4 wall class for a named material: D1|D2|D3 (default D2)"},
       {"material.K", "lateral pressure ratio (with reference.K_rule = given)"},
       {"material.unit_weight", "bulk unit weight for the references (N/m^3)"},
-      {"reference.K_rule", "jaky|koenen|en1991|given (default jaky)"},
+      {"reference.K_rule", reference::k_rule_words() + " (default jaky)"},
       {"reference.packing_fraction", "solid fraction for gamma = rho_s g packing (default 0.6)"},
       {"reference.points", "depth samples of `silo janssen` (default 41)"},
-      {"ca.rule", "normal|friction|random|qmodel (default normal; silo ensemble: random)"},
+      {"ca.rule", word_list(ca::rule_table(), "|") + " (default normal; silo ensemble: random)"},
       {"ca.supports", "3 (the FCC tripod, default) | 6 (the ring of six base grains around the hollow)"},
       {"ca.wall", "grains (rough wall of fixed grains, default) | smooth (wall plane with phi_w)"},
       {"ca.surface", "flat (default) | heap (cone at the angle of repose from ca.heap_x/y)"},
@@ -81,7 +85,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"ensemble.exact_runs",
        "quantiles are exact order statistics up to this many runs, a sketch of relative error 1e-3 beyond "
        "(default 5000; stored values: runs x layers x 24 bytes)"},
-      {"dem.contact", "hooke|hertz (default hooke, LIGGGHTS' hooke with tangential history)"},
+      {"dem.contact",
+       dem::contact_law_keywords() + " (default hooke, LIGGGHTS' hooke with tangential history)"},
       {"dem.youngs_modulus", "Young's modulus E of grains and walls (Pa, default 5e7)"},
       {"dem.poisson_ratio", "Poisson's ratio nu (default 0.3)"},
       {"dem.restitution", "normal coefficient of restitution e in (0, 1] (default 0.5)"},

@@ -75,6 +75,8 @@ KRule parse_k_rule(const std::string& word) {
 
 const char* to_string(KRule rule) { return word_of(k_rule_table, rule); }
 
+std::string k_rule_words() { return word_list(k_rule_table, "|"); }
+
 // z0 = A / (K mu_w U) = R / (K mu_w), R = A/U the hydraulic radius (m).
 double janssen_depth_m(const JanssenParams& p) {
   validate(p);

@@ -63,8 +63,9 @@ TEST(Automaton, GlobalBalanceForEveryRuleAndWall) {
   const auto section = geometry::make_circle(0.2, 48);
   for (WallMode wall : {WallMode::grains, WallMode::smooth}) {
     const Lattice lat(section, options(0.005, wall));
-    for (Rule rule : {Rule::normal, Rule::friction, Rule::random, Rule::qmodel}) {
-      if (rule == Rule::qmodel && wall == WallMode::smooth) continue;
+    for (Rule rule :
+         {parse_rule("normal"), parse_rule("friction"), parse_rule("random"), parse_rule("qmodel")}) {
+      if (rule == parse_rule("qmodel") && wall == WallMode::smooth) continue;
       CaRunOptions ro;
       ro.seed = 3;
       const CaResult r = run_ca(lat, params(rule, 120), ro);
@@ -89,7 +90,7 @@ TEST(Automaton, RoughWallLoadsStayInsideTheFrictionCones) {
   LatticeOptions o = options(0.005);
   o.mu_w = 0.2;  // not used by a rough wall
   const Lattice lat(geometry::make_circle(0.2, 48), o);
-  for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+  for (Rule rule : {parse_rule("normal"), parse_rule("friction"), parse_rule("random")}) {
     const CaResult r = run_ca(lat, params(rule, 600), CaRunOptions{});
     EXPECT_EQ(r.counters.relaxed, 0) << to_string(rule);
     EXPECT_EQ(r.counters.infeasible, 0) << to_string(rule);
@@ -103,7 +104,7 @@ TEST(Automaton, RoughWallLoadsStayInsideTheFrictionCones) {
 TEST(Automaton, DeterministicRulesAreMirrorSymmetric) {
   for (const auto& section : {geometry::make_square(0.2), geometry::make_circle(0.2, 64)}) {
     const Lattice lat(section, options(0.005));
-    for (Rule rule : {Rule::normal, Rule::friction}) {
+    for (Rule rule : {parse_rule("normal"), parse_rule("friction")}) {
       const CaResult r = run_ca(lat, params(rule, 150), CaRunOptions{});
       EXPECT_LT(mirror_asymmetry(r), 1e-9) << to_string(rule);
     }
@@ -120,7 +121,7 @@ TEST(Automaton, NormalRulePointLoadMakesThreeStraightRays) {
   const Lattice lat(geometry::make_circle(1.0, 64), options(d));
   const Phase& top = lat.phase(0);
   const std::int32_t centre = centre_cell(top);
-  CaParams p = params(Rule::normal, 40);
+  CaParams p = params(parse_rule("normal"), 40);
   p.grain_weight_N = 0.0;
   CaRunOptions ro;
   ro.top_loads = {{centre, Vec3(0, 0, -1.0)}};
@@ -165,7 +166,7 @@ TEST(Automaton, NormalRuleSplitsAPullingInteriorSiteAlone) {
   for (const double weight : {0.0, 1.0}) {
     const double tilt = 0.5 * (1.0 + weight);  // horizontal / vertical of the top site's load: 0.5
     const Vec3 point(tilt * h.x(), tilt * h.y(), -1.0);
-    CaParams p = params(Rule::normal, weight == 0.0 ? 4 : 12);
+    CaParams p = params(parse_rule("normal"), weight == 0.0 ? 4 : 12);
     p.grain_weight_N = weight;
     CaRunOptions ro;
     ro.top_loads = {{centre, point}};
@@ -200,7 +201,7 @@ TEST(Automaton, SaturationDepthScalesWithHydraulicRadius) {
     const Lattice lat(geometry::make_square(sides[i]), options(d));
     const double R = sides[i] / 4;
     const int layers = static_cast<int>(std::ceil(20 * R / lat.h()));
-    const CaResult r = run_ca(lat, params(Rule::normal, layers), CaRunOptions{});
+    const CaResult r = run_ca(lat, params(parse_rule("normal"), layers), CaRunOptions{});
     const auto fit = fit_p_h(lat, r);
     ASSERT_TRUE(fit.ok);
     EXPECT_GT(fit.r2, 0.9) << sides[i];
@@ -232,7 +233,7 @@ TEST(Automaton, HalvingTheGrainChangesTheNormalisedProfileLittle) {
     const double d = i == 0 ? 0.01 : 0.005;
     const Lattice lat(section, options(d));
     const int layers = static_cast<int>(std::ceil(1.2 / lat.h()));
-    const auto fit = fit_p_h(lat, run_ca(lat, params(Rule::normal, layers), CaRunOptions{}));
+    const auto fit = fit_p_h(lat, run_ca(lat, params(parse_rule("normal"), layers), CaRunOptions{}));
     z0[i] = fit.z0_m;
   }
   EXPECT_NEAR(z0[1] / z0[0], 1.0, 0.15);
@@ -265,7 +266,7 @@ TEST(Automaton, QmodelPeriodicApproachesGammaLaw) {
       ++var_n;
     }
   };
-  const CaResult r = run_ca(lat, params(Rule::qmodel, 300), ro);
+  const CaResult r = run_ca(lat, params(parse_rule("qmodel"), 300), ro);
   EXPECT_EQ(r.wall_vertical_N, 0.0);
   EXPECT_NEAR(var_sum / var_n, 1.0 / 3.0, 0.05);
 }
@@ -275,9 +276,9 @@ TEST(Automaton, SameSeedSameResultDifferentSeedDifferent) {
   CaRunOptions a, b, c;
   a.seed = b.seed = 77;
   c.seed = 78;
-  const CaResult ra = run_ca(lat, params(Rule::random, 80), a);
-  const CaResult rb = run_ca(lat, params(Rule::random, 80), b);
-  const CaResult rc = run_ca(lat, params(Rule::random, 80), c);
+  const CaResult ra = run_ca(lat, params(parse_rule("random"), 80), a);
+  const CaResult rb = run_ca(lat, params(parse_rule("random"), 80), b);
+  const CaResult rc = run_ca(lat, params(parse_rule("random"), 80), c);
   bool differs = false;
   for (std::size_t k = 0; k < ra.layers.size(); ++k) {
     EXPECT_EQ(ra.layers[k].wall_normal_N, rb.layers[k].wall_normal_N);
@@ -288,7 +289,7 @@ TEST(Automaton, SameSeedSameResultDifferentSeedDifferent) {
 
 TEST(Automaton, HeapSurfaceLeavesTheSlopeEmpty) {
   const Lattice lat(geometry::make_circle(0.3, 48), options(0.005));
-  CaParams p = params(Rule::normal, 200);
+  CaParams p = params(parse_rule("normal"), 200);
   p.surface = Surface::heap;
   p.repose_angle_deg = 30;
   const CaResult r = run_ca(lat, p, CaRunOptions{});
@@ -308,13 +309,14 @@ TEST(Automaton, SixSupportStencilBalancesAndIsSymmetric) {
   LatticeOptions o = options(0.005);
   o.supports = 6;
   const Lattice lat(geometry::make_square(0.12), o);
-  for (Rule rule : {Rule::normal, Rule::friction, Rule::random, Rule::qmodel}) {
+  for (Rule rule :
+       {parse_rule("normal"), parse_rule("friction"), parse_rule("random"), parse_rule("qmodel")}) {
     CaRunOptions ro;
     ro.seed = 2;
     const CaResult r = run_ca(lat, params(rule, 60), ro);
     EXPECT_LT(std::abs(r.balance_residual()), 1e-12) << to_string(rule);
     EXPECT_EQ(r.counters.infeasible, 0) << to_string(rule);
-    if (rule == Rule::normal) {
+    if (rule == parse_rule("normal")) {
       EXPECT_LT(mirror_asymmetry(r), 1e-9);
     }
   }
@@ -329,7 +331,7 @@ TEST(Automaton, SmoothWallKeepsEveryFrictionLimit) {
   for (const auto& section :
        {geometry::make_square(0.2), geometry::make_hexagon(0.25), geometry::make_circle(0.2, 64)}) {
     const Lattice lat(section, options(0.005, WallMode::smooth));
-    for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+    for (Rule rule : {parse_rule("normal"), parse_rule("friction"), parse_rule("random")}) {
       CaRunOptions ro;
       ro.seed = 5;
       const CaResult r = run_ca(lat, params(rule, 400), ro);
@@ -350,7 +352,7 @@ TEST(Automaton, SmoothWallKeepsEveryFrictionLimit) {
 TEST(Automaton, SmoothWallDeterministicRulesAreMirrorSymmetric) {
   for (const auto& section : {geometry::make_square(0.2), geometry::make_circle(0.2, 64)}) {
     const Lattice lat(section, options(0.005, WallMode::smooth));
-    for (Rule rule : {Rule::normal, Rule::friction}) {
+    for (Rule rule : {parse_rule("normal"), parse_rule("friction")}) {
       const CaResult r = run_ca(lat, params(rule, 60), CaRunOptions{});
       EXPECT_LT(mirror_asymmetry(r), 1e-9)
           << to_string(rule) << " " << section.vertices().size() << " vertices";

@@ -49,7 +49,7 @@ TEST(BedStress, LateralRatioOnlyAddsTheWallsNormalPush) {
   for (const auto& section : {geometry::make_square(0.2), geometry::make_circle(0.2, 48)}) {
     for (WallMode wall : {WallMode::grains, WallMode::smooth}) {
       const Lattice plain(section, bed(wall, false)), lat(section, bed(wall, true));
-      for (Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+      for (Rule rule : {parse_rule("normal"), parse_rule("friction"), parse_rule("random")}) {
         CaRunOptions ro;
         ro.seed = 7;
         ro.keep_floor = true;
@@ -83,8 +83,8 @@ TEST(BedStress, NoOpenSideOrNoRatioLeavesTheAutomatonAsItWas) {
   CaRunOptions ro;
   ro.seed = 2;
   ro.keep_floor = true;
-  const CaResult a = run_ca(plain, params(Rule::random, 60), ro);
-  const CaResult b = run_ca(pushed, params(Rule::random, 60, 0.5), ro);
+  const CaResult a = run_ca(plain, params(parse_rule("random"), 60), ro);
+  const CaResult b = run_ca(pushed, params(parse_rule("random"), 60, 0.5), ro);
   ASSERT_EQ(a.floor.size(), b.floor.size());
   for (std::size_t i = 0; i < a.floor.size(); ++i) EXPECT_EQ(a.floor[i].force_N, b.floor[i].force_N) << i;
   for (std::size_t k = 0; k < a.layers.size(); ++k)
@@ -93,8 +93,8 @@ TEST(BedStress, NoOpenSideOrNoRatioLeavesTheAutomatonAsItWas) {
   const auto square = geometry::make_square(0.2);
   const Lattice walls(square, bed(WallMode::smooth, false)), walls_in(square, bed(WallMode::smooth, true));
   EXPECT_GT(walls_in.phase(0).wall_push_total, 0.0);
-  const CaResult c = run_ca(walls, params(Rule::random, 60), ro);
-  const CaResult d = run_ca(walls_in, params(Rule::random, 60), ro);
+  const CaResult c = run_ca(walls, params(parse_rule("random"), 60), ro);
+  const CaResult d = run_ca(walls_in, params(parse_rule("random"), 60), ro);
   for (std::size_t k = 0; k < c.layers.size(); ++k)
     EXPECT_EQ(c.layers[k].wall_normal_N, d.layers[k].wall_normal_N);
 }
@@ -104,8 +104,8 @@ TEST(BedStress, NoOpenSideOrNoRatioLeavesTheAutomatonAsItWas) {
 TEST(BedStress, TheWallTakesLambdaTimesTheVerticalStress) {
   const auto square = geometry::make_square(0.2);
   const Lattice lat(square, bed(WallMode::smooth, true));
-  const CaResult a = run_ca(lat, params(Rule::normal, 30), CaRunOptions{});
-  const CaResult r = run_ca(lat, params(Rule::normal, 30, 0.5), CaRunOptions{});
+  const CaResult a = run_ca(lat, params(parse_rule("normal"), 30), CaRunOptions{});
+  const CaResult r = run_ca(lat, params(parse_rule("normal"), 30, 0.5), CaRunOptions{});
   for (std::size_t k = 0; k < r.layers.size(); ++k) {
     const double dK = lateral_of(r.layers[k], lat) - lateral_of(a.layers[k], lat);
     EXPECT_NEAR(dK, 0.5, 0.05) << k;
@@ -121,8 +121,8 @@ TEST(BedStress, WallFrictionGrowsWithDepthWithinItsLimit) {
   const double z_m = 0.15;
   CaRunOptions ro;
   ro.seed = 4;
-  const CaResult full = run_ca(lat, params(Rule::random, 200), ro);
-  const CaResult ramp = run_ca(lat, params(Rule::random, 200, 0.0, z_m), ro);
+  const CaResult full = run_ca(lat, params(parse_rule("random"), 200), ro);
+  const CaResult ramp = run_ca(lat, params(parse_rule("random"), 200, 0.0, z_m), ro);
   EXPECT_LT(std::abs(ramp.balance_residual()), 1e-12);
   EXPECT_EQ(ramp.counters.relaxed, 0);
   for (std::size_t k = 0; k < ramp.layers.size(); ++k) {
@@ -141,10 +141,10 @@ TEST(BedStress, WallFrictionGrowsWithDepthWithinItsLimit) {
 // the top layer up stands in for one.
 TEST(BedStress, LoadsOutsideTheWeightAreFlagged) {
   const Lattice lat(geometry::make_square(0.1), bed(WallMode::smooth, false));
-  const CaResult calm = run_ca(lat, params(Rule::random, 40), CaRunOptions{});
+  const CaResult calm = run_ca(lat, params(parse_rule("random"), 40), CaRunOptions{});
   EXPECT_EQ(calm.counters.unphysical_layers, 0);
   CaRunOptions ro;
   ro.top_loads = {{centre_cell(lat.phase(0)), Vec3(0, 0, 1e4)}};
-  const CaResult pulled = run_ca(lat, params(Rule::random, 40), ro);
+  const CaResult pulled = run_ca(lat, params(parse_rule("random"), 40), ro);
   EXPECT_GT(pulled.counters.unphysical_layers, 0);
 }

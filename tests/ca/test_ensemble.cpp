@@ -132,7 +132,7 @@ Lattice small_lattice() {
 
 CaParams random_params() {
   CaParams p;
-  p.rule = Rule::random;
+  p.rule = parse_rule("random");
   p.layers = 60;
   p.grain_weight_N = 1.0;
   return p;

@@ -107,7 +107,7 @@ TEST(LayerWindow, NormalSweepGivesTheSameBitsStreamedOrInPlace) {
   for (const Case& cs : cases) {
     const Lattice lat(geometry::make_circle(0.3, 48), options(0.01, cs.wall));
     CaParams p;
-    p.rule = Rule::normal;
+    p.rule = parse_rule("normal");
     p.layers = 40;
     p.grain_weight_N = cs.weight;
     p.surface = cs.surface;

@@ -53,7 +53,7 @@ TEST(Ring, CarriesALoadTheTripodCannot) {
   const Vec2 h = Vec2(gap.x(), gap.y()).normalized();
   const Vec2 site = lat.phase(0).position[centre];
   for (const double tilt_deg : {60.0, 75.0}) {
-    for (const Rule rule : {Rule::normal, Rule::friction, Rule::random}) {
+    for (const Rule rule : {parse_rule("normal"), parse_rule("friction"), parse_rule("random")}) {
       CaParams p;
       p.rule = rule;
       p.layers = 1;
@@ -88,7 +88,7 @@ TEST(Ring, ALoadBeyondEveryConeIsStillRelaxedAndCounted) {
   const Vec3 gap = lat.support_normals()[0] + lat.support_normals()[1];
   const Vec2 h = Vec2(gap.x(), gap.y()).normalized();
   CaParams p;
-  p.rule = Rule::friction;
+  p.rule = parse_rule("friction");
   p.layers = 1;
   p.grain_weight_N = 0.0;
   CaRunOptions ro;
@@ -113,7 +113,7 @@ TEST(Ring, NoRelaxedSiteInTheShippedGlassBeadSilo) {
   o.mu_w = std::tan(15.0 * pi / 180.0);
   const Lattice lat(geometry::make_hexagon(0.3), o);
   CaParams p;
-  p.rule = Rule::random;
+  p.rule = parse_rule("random");
   p.layers = static_cast<int>(1.2 / lat.h());
   p.grain_weight_N = 1.0;
   CaRunOptions ro;

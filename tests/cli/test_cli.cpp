@@ -162,7 +162,7 @@ TEST(Cli, BadCaInputsExitTwoNamingTheCulprit) {
       {"ca_smooth", good, "--set ca.wall=smooth --set material.wall_friction_angle=40",
        "material.wall_friction_angle"},
       {"ca_qmodel_smooth", good, "--set ca.wall=smooth --set ca.rule=qmodel",
-       "q-model needs ca.wall = grains"},
+       "a scalar rule needs ca.wall = grains"},
       {"ca_heap_outside", good, "--set ca.surface=heap --set ca.heap_x=9", "apex outside the section"},
       {"ca_tiny_grain", good, "--set material.grain_diameter=1e-5", "lattice sites per layer"},
   };

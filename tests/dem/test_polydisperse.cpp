@@ -129,20 +129,19 @@ TEST(Polydisperse, TheForceStageUsesEachPairsOwnConstants) {
   }
 }
 
+// E = 5 MPa, softer than the default: a dt 2.5 times longer, a faster test.
 DemParams bidisperse(const std::string& insert, std::uint64_t grains) {
-  DemParams p;
-  p.insert = insert;
-  p.grains = grains;
-  p.sizes.radii = {{kSmall, 3.0}, {kLarge, 1.0}};
-  p.law.youngs_modulus_Pa = 5e6;  // softer than the default: a dt 2.5 times longer, a faster test
-  p.damping_1_s = 20.0;
-  p.insert_height_m = 0.04;
-  p.settle_time_s = 0.1;
-  p.max_time_s = 0.4;
-  p.average_time_s = 0.002;
-  p.sample_every = 50;
-  p.output_every = 200;
-  return p;
+  return {.law = {.youngs_modulus_Pa = 5e6},
+          .damping_1_s = 20.0,
+          .grains = grains,
+          .sizes = {.radii = {{kSmall, 3.0}, {kLarge, 1.0}}},
+          .insert = insert,
+          .insert_height_m = 0.04,
+          .settle_time_s = 0.1,
+          .max_time_s = 0.4,
+          .average_time_s = 0.002,
+          .sample_every = 50,
+          .output_every = 200};
 }
 
 TEST(Polydisperse, EveryInsertionDrawsTheDistributionWithoutOverlaps) {

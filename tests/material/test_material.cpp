@@ -51,13 +51,11 @@ TEST(En1991Table, HasTheIssueMaterials) {
 }
 
 Material glass() {
-  Material m;
-  m.grain_diameter_m = 0.006;
-  m.density_kg_m3 = 2500;
-  m.friction_angle_deg = 25;
-  m.wall_friction_angle_deg = 15;
-  m.repose_angle_deg = 24;
-  return m;
+  return {.grain_diameter_m = 0.006,
+          .density_kg_m3 = 2500,
+          .friction_angle_deg = 25,
+          .wall_friction_angle_deg = 15,
+          .repose_angle_deg = 24};
 }
 
 TEST(Material, DerivedQuantities) {

@@ -17,17 +17,15 @@ namespace {
 
 // Wheat, Table E.1 (wall class D2), unit weights in N/m^3.
 En1991Material wheat() {
-  En1991Material m;
-  m.gamma_u_N_m3 = 9000.0;
-  m.phi_r_deg = 34.0;
-  m.phi_im_deg = 30.0;
-  m.a_phi = 1.12;
-  m.K_m = 0.54;
-  m.a_K = 1.11;
-  m.mu_m = 0.38;
-  m.a_mu = 1.16;
-  m.C_op = 0.5;
-  return m;
+  return {.gamma_u_N_m3 = 9000.0,
+          .phi_r_deg = 34.0,
+          .phi_im_deg = 30.0,
+          .a_phi = 1.12,
+          .K_m = 0.54,
+          .a_K = 1.11,
+          .mu_m = 0.38,
+          .a_mu = 1.16,
+          .C_op = 0.5};
 }
 
 En1991Silo circular(double D, double h_c) { return {pi * D * D / 4.0, pi * D, D, h_c, true}; }

@@ -25,6 +25,37 @@ const HopperSolid kWheatDischarge{9000.0, 0.54 * 1.11, 0.38 / 1.16, 30.0 * 1.12}
 // A cone over a 6 m circle (r = 3 m) to its apex: h_h = 3 / tan(beta).
 HopperGeometry cone(double beta_deg) { return {beta_deg, 3.0 / std::tan(deg_to_rad(beta_deg)), 2.0}; }
 
+// The pressures half-way down the hopper against hand values, 1e-10
+// relative (the hand values carry 12 digits).
+void expect_mid_pressures(const HopperLoad& l, const HopperGeometry& g, double p_v, double p_n, double p_t) {
+  const HopperPressures p = hopper_pressures(l, g.h_h_m / 2);
+  EXPECT_NEAR(p.p_v_Pa, p_v, 1e-10 * p_v);
+  EXPECT_NEAR(p.p_n_Pa, p_n, 1e-10 * p_n);
+  EXPECT_NEAR(p.p_t_Pa, p_t, 1e-10 * p_t);
+}
+
+// Wheat in a cone of half-angle beta_deg, filled at p_vft = 50 kPa and
+// discharged at p_vft_e: the class, the filling's factors (12 digits: 1e-12
+// on mu_heff and F, near 1; n_tol on n) and mid-height pressures checked
+// against the hand values; the geometry and both loads returned.
+struct ByHand {
+  double mu_heff, F, n, n_tol, p_v, p_n, p_t;
+};
+struct WheatCone {
+  HopperGeometry g;
+  HopperLoad filling, discharge;
+};
+WheatCone wheat_cone_by_hand(double beta_deg, HopperClass expected, const ByHand& h, double p_vft_e) {
+  const HopperGeometry g = cone(beta_deg);
+  EXPECT_EQ(classify_hopper(g.beta_deg, kWheatFilling.K, kWheatFilling.mu_h), expected);
+  const HopperLoad f = hopper_filling(expected, kWheatFilling, g, 50000.0);
+  EXPECT_NEAR(f.mu_heff, h.mu_heff, 1e-12);
+  EXPECT_NEAR(f.F, h.F, 1e-12);
+  EXPECT_NEAR(f.n, h.n, h.n_tol);
+  expect_mid_pressures(f, g, h.p_v, h.p_n, h.p_t);
+  return {g, f, hopper_discharge(expected, kWheatDischarge, g, p_vft_e, f)};
+}
+
 TEST(En1991Hopper, ClassesAtTheirBoundaries) {
   // (6.1): steep iff tan(beta) < (1 - K)/(2 mu_h); 6.1.1(2): flat if the wall
   // is less than 5 deg from the horizontal. Wheat: limit = 0.5135/0.6552 =
@@ -112,26 +143,15 @@ TEST(En1991Hopper, WorkedExampleDlubalCementShallowHopper) {
 //            x = h_h/2: p_v = 21677.0213449, p_ne = 28352.3504426, p_te = 9287.83893808
 // 1e-10 relative: the hand values carry 12 digits.
 TEST(En1991Hopper, SteepHopperByHand) {
-  const HopperGeometry g = cone(20.0);
-  const HopperClass c = classify_hopper(g.beta_deg, kWheatFilling.K, kWheatFilling.mu_h);
-  ASSERT_EQ(c, HopperClass::steep);
-  const HopperLoad f = hopper_filling(c, kWheatFilling, g, 50000.0);
-  EXPECT_NEAR(f.mu_heff, 0.327586206897, 1e-12);
-  EXPECT_NEAR(f.F, 0.905261179739, 1e-12);
-  EXPECT_NEAR(f.n, 1.44005713020, 1e-11);
-  const HopperPressures pf = hopper_pressures(f, g.h_h_m / 2);
-  EXPECT_NEAR(pf.p_v_Pa, 40586.1413128, 1e-10 * 40586.14);
-  EXPECT_NEAR(pf.p_n_Pa, 36741.0581659, 1e-10 * 36741.06);
-  EXPECT_NEAR(pf.p_t_Pa, 12035.8638819, 1e-10 * 12035.86);
-
-  const HopperLoad e = hopper_discharge(c, kWheatDischarge, g, 60000.0, f);
+  const auto [g, f, e] = wheat_cone_by_hand(
+      20.0, HopperClass::steep,
+      {0.327586206897, 0.905261179739, 1.44005713020, 1e-11, 40586.1413128, 36741.0581659, 12035.8638819},
+      60000.0);
   EXPECT_NEAR(e.epsilon_deg, 52.3701271733, 1e-9);
   EXPECT_NEAR(e.F, 1.30794494278, 1e-11);
   EXPECT_NEAR(e.n, 2.97028418649, 1e-10);
-  const HopperPressures pe = hopper_pressures(e, g.h_h_m / 2);
-  EXPECT_NEAR(pe.p_v_Pa, 21677.0213449, 1e-10 * 21677.02);
-  EXPECT_NEAR(pe.p_n_Pa, 28352.3504426, 1e-10 * 28352.35);
-  EXPECT_NEAR(pe.p_t_Pa, 9287.83893808, 1e-10 * 9287.84);
+  expect_mid_pressures(e, g, 21677.0213449, 28352.3504426, 9287.83893808);
+  const HopperPressures pf = hopper_pressures(f, g.h_h_m / 2), pe = hopper_pressures(e, g.h_h_m / 2);
   EXPECT_GT(pe.p_n_Pa / pe.p_v_Pa, pf.p_n_Pa / pf.p_v_Pa);  // F_e > F_f
 }
 
@@ -143,18 +163,10 @@ TEST(En1991Hopper, SteepHopperByHand) {
 // (n < 1: p_v first grows below the transition, then falls to 0 at the apex).
 // Discharge = filling (6.4.3), whatever the discharge values given.
 TEST(En1991Hopper, ShallowHopperByHandDischargesAsItFills) {
-  const HopperGeometry g = cone(50.0);
-  const HopperClass c = classify_hopper(g.beta_deg, kWheatFilling.K, kWheatFilling.mu_h);
-  ASSERT_EQ(c, HopperClass::shallow);
-  const HopperLoad f = hopper_filling(c, kWheatFilling, g, 50000.0);
-  EXPECT_NEAR(f.mu_heff, 0.215444499897, 1e-12);
-  EXPECT_NEAR(f.F, 0.969379648673, 1e-12);
-  EXPECT_NEAR(f.n, 0.289247040644, 1e-12);
-  const HopperPressures p = hopper_pressures(f, g.h_h_m / 2);
-  EXPECT_NEAR(p.p_v_Pa, 51063.3871865, 1e-10 * 51063.39);
-  EXPECT_NEAR(p.p_n_Pa, 49499.8083309, 1e-10 * 49499.81);
-  EXPECT_NEAR(p.p_t_Pa, 10664.4614508, 1e-10 * 10664.46);
-  const HopperLoad e = hopper_discharge(c, kWheatDischarge, g, 70000.0, f);
+  const auto [g, f, e] = wheat_cone_by_hand(
+      50.0, HopperClass::shallow,
+      {0.215444499897, 0.969379648673, 0.289247040644, 1e-12, 51063.3871865, 49499.8083309, 10664.4614508},
+      70000.0);
   EXPECT_EQ(e.F, f.F);
   EXPECT_EQ(e.n, f.n);
   EXPECT_EQ(e.p_vft_Pa, f.p_vft_Pa);

@@ -48,14 +48,14 @@ void run_rule(benchmark::State& state, ca::Rule rule, ca::NextLayer next = ca::N
 
 }  // namespace
 
-static void BM_CaNormal(benchmark::State& state) { run_rule(state, ca::Rule::normal); }
-static void BM_CaRandom(benchmark::State& state) { run_rule(state, ca::Rule::random); }
+static void BM_CaNormal(benchmark::State& state) { run_rule(state, ca::parse_rule("normal")); }
+static void BM_CaRandom(benchmark::State& state) { run_rule(state, ca::parse_rule("random")); }
 // `normal` with the next layer written in place even where it would go
 // through the window: what the window gains on a section larger than cache
 static void BM_CaNormalDirect(benchmark::State& state) {
-  run_rule(state, ca::Rule::normal, ca::NextLayer::direct);
+  run_rule(state, ca::parse_rule("normal"), ca::NextLayer::direct);
 }
-static void BM_CaFriction(benchmark::State& state) { run_rule(state, ca::Rule::friction); }
+static void BM_CaFriction(benchmark::State& state) { run_rule(state, ca::parse_rule("friction")); }
 // 50 cm (8.9e3 sites/layer, fits in cache) and 6 m (1.3e6 sites/layer, a real silo at 5 mm grains)
 BENCHMARK(BM_CaNormal)->Arg(50)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CaNormalDirect)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -94,7 +94,7 @@ BENCHMARK(BM_FirstDraws);
 static void BM_Ensemble(benchmark::State& state) {
   const ca::Lattice lat = lattice(0.5);
   ca::CaParams p;
-  p.rule = ca::Rule::random;
+  p.rule = ca::parse_rule("random");
   p.layers = 100;
   p.grain_weight_N = 1e-3;
   ca::EnsembleOptions e;

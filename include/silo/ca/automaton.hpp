@@ -23,7 +23,7 @@ namespace silo::ca {
 enum class Surface { flat, heap };
 
 struct CaParams {
-  Rule rule = Rule::normal;
+  Rule rule{};  // normal
   Surface surface = Surface::flat;
   int layers = 0;                  // number of grain layers (> 0)
   double grain_weight_N = 0.0;     // m g of one grain (0: weightless, for tests)

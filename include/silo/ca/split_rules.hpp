@@ -143,16 +143,25 @@ SplitResult split_random(const Vec3& F, const ContactSet& c, Rng& rng, int max_t
 std::array<double, 3> qmodel_fractions(Rng& rng);
 void qmodel_fractions(Rng& rng, int n, double* q);  // n contacts (six-support stencil)
 
-// The config word -> rule table (STYLE §5), made from the rules' own
-// entries (src/ca/rules.hpp, where a rule is added).
-enum class Rule { normal, friction, random, qmodel };
-struct RuleInfo {  // a row for common/keywords.hpp: word <-> value
-  const char* word;
-  Rule value;
-  const char* summary;
+// A split rule: its place in the rules' table. A rule is one entry of that
+// table (src/ca/rules.hpp: its word, its properties, its split and its
+// sweep); other modules name it by its word (parse_rule("random")) and ask
+// its properties (info), never by a list of their own. Rule{} is the
+// table's first rule, `normal`.
+struct Rule {
+  int index = 0;
+  friend bool operator==(Rule, Rule) = default;
 };
-const std::vector<RuleInfo>& rule_table();
-Rule parse_rule(const std::string& word);  // throws InputError listing the words
+struct RuleInfo {  // a row for common/keywords.hpp: word <-> rule
+  const char* word;
+  const char* summary;
+  bool stochastic;  // draws random numbers: an ensemble's runs differ
+  bool scalar;      // vertical loads only, no friction limits: no smooth wall, no in-layer stress
+  Rule value{};     // its own place (filled in by rule_table)
+};
+const std::vector<RuleInfo>& rule_table();  // in the order of Rule::index
+Rule parse_rule(const std::string& word);   // throws InputError naming ca.rule and the words
+const RuleInfo& info(Rule r);
 const char* to_string(Rule r);
 
 // Residuals a test (and the automaton's debug checks) can assert on.

@@ -38,26 +38,26 @@ struct DemParams {
   double lattice_spacing_d = 1.08;  // simple-cubic spacing in grain diameters
   double initial_speed_m_s = 0.1;   // amplitude of the pseudo-random initial velocity components
   // Rain and point insertion (insertion.hpp): a grain rate, given as such or as a mass rate.
-  std::optional<double> rate_grains_s;   // dem.rate
-  std::optional<double> mass_rate_kg_s;  // dem.mass_rate
-  std::optional<double> fill_x_m;        // dem.fill_x, fill_y: the inlet's centre; absent: the centroid
-  std::optional<double> fill_y_m;
-  std::optional<double> inlet_diameter_m;              // absent: 6 d
-  std::optional<double> insert_height_m;               // highest insertion centre; absent: silo height - d/2
+  std::optional<double> rate_grains_s{};   // dem.rate
+  std::optional<double> mass_rate_kg_s{};  // dem.mass_rate
+  std::optional<double> fill_x_m{};        // dem.fill_x, fill_y: the inlet's centre; absent: the centroid
+  std::optional<double> fill_y_m{};
+  std::optional<double> inlet_diameter_m{};            // absent: 6 d
+  std::optional<double> insert_height_m{};             // highest insertion centre; absent: silo height - d/2
   double insert_speed_m_s = 0.0;                       // downward speed of an inserted grain
-  std::optional<double> dt_s;                          // absent: t_contact / steps_per_contact
+  std::optional<double> dt_s{};                        // absent: t_contact / steps_per_contact
   double steps_per_contact = kDefaultStepsPerContact;  // dt = t_contact / this when dt_s is absent
-  std::optional<double> skin_m;                        // absent: d / 2
+  std::optional<double> skin_m{};                      // absent: d / 2
   double settle_time_s = 0.2;                          // the stop test starts after this time
   double max_time_s = 2.0;                             // time limit of filling + settling
   double settle_unbalanced = 0.01;                     // stop when the unbalanced-force ratio is below ...
   double settle_kinetic = 1e-5;                        // ... and E_kin < settle_kinetic * N m g d
   double average_time_s = 0.02;                        // final averaging window, run after the stop
   int sample_every = 100;                              // steps between samples in the window
-  int output_every = 1000;              // steps between energy rows / progress lines / stop tests
-  std::optional<double> band_height_m;  // absent: 2 d
+  int output_every = 1000;                // steps between energy rows / progress lines / stop tests
+  std::optional<double> band_height_m{};  // absent: 2 d
   std::optional<double>
-      discharge_at_s;  // open the floor outlet then (not before the fill's window ends); absent: none
+      discharge_at_s{};  // open the floor outlet then (not before the fill's window ends); absent: none
   double discharge_time_s = 1.0;       // length of the discharge (s)
   double window_time_s = 0.05;         // the discharge's load windows (s, discharge_loads.hpp)
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)

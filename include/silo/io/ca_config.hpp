@@ -27,7 +27,7 @@ struct EnsembleSetup {
 // model cannot honour (e.g. rule = qmodel with wall = smooth). default_rule
 // applies without ca.rule: an ensemble of a deterministic rule would repeat
 // one run.
-CaSetup read_ca_setup(const Config& c, ca::Rule default_rule = ca::Rule::normal);
+CaSetup read_ca_setup(const Config& c, const char* default_rule = "normal");
 EnsembleSetup read_ensemble_setup(const Config& c);
 
 // Solid fraction of the lattice as clipped to the section: grains of the

@@ -33,7 +33,7 @@ struct RawConfig {
 // config.cpp.
 struct KeyInfo {
   const char* key;  // "section.key"
-  const char* help;
+  std::string help;
 };
 const std::vector<KeyInfo>& known_keys();
 // The sections of known_keys(), in order of first appearance.

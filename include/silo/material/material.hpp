@@ -24,14 +24,14 @@ namespace silo::material {
 enum class WallClass { D1, D2, D3 };
 
 struct Material {
-  std::string name;                        // "" for a custom material
-  double grain_diameter_m = 0.0;           // d
-  double density_kg_m3 = 0.0;              // solid density rho_s
-  double friction_angle_deg = 0.0;         // phi, grain-grain (internal)
-  double wall_friction_angle_deg = 0.0;    // phi_w, grain-wall
-  double repose_angle_deg = 0.0;           // phi_r, for heaps and EN 1991-4 squat silos
-  std::optional<double> K;                 // lateral pressure ratio override
-  std::optional<double> unit_weight_N_m3;  // bulk unit weight override for references
+  std::string name{};                        // "" for a custom material
+  double grain_diameter_m = 0.0;             // d
+  double density_kg_m3 = 0.0;                // solid density rho_s
+  double friction_angle_deg = 0.0;           // phi, grain-grain (internal)
+  double wall_friction_angle_deg = 0.0;      // phi_w, grain-wall
+  double repose_angle_deg = 0.0;             // phi_r, for heaps and EN 1991-4 squat silos
+  std::optional<double> K{};                 // lateral pressure ratio override
+  std::optional<double> unit_weight_N_m3{};  // bulk unit weight override for references
   WallClass wall_class = WallClass::D2;
   const En1991Row* en1991 = nullptr;  // the Table E.1 row of a named material
 

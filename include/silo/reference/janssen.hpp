@@ -23,6 +23,7 @@ enum class KRule { jaky, koenen, en1991, given };
 // Throws InputError if rule == given and K is absent, or phi outside (0, 90).
 double lateral_ratio(KRule rule, double friction_angle_deg, std::optional<double> K_given = {});
 KRule parse_k_rule(const std::string& word);  // throws InputError listing the words
+std::string k_rule_words();                   // "jaky|koenen|en1991|given"
 const char* to_string(KRule rule);
 
 struct JanssenParams {
