@@ -15,6 +15,7 @@ option(SILO_BUILD_TESTS "Build the test suite" ON)
 option(SILO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SILO_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; tools/fuzz.sh)" OFF)
 option(SILO_TSAN "Build with -fsanitize=thread (clang and LLVM's libomp; tools/tsan.sh)" OFF)
+option(SILO_MPI "Build silo with MPI: mpirun -np P silo ensemble shares the runs (tools/mpi.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
@@ -80,6 +81,13 @@ if(SILO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+# The MPI build's own test (tools/mpi.sh): its silo on 2 and 3 ranks against
+# one process, byte for byte.
+if(SILO_MPI)
+  enable_testing()
+  add_test(NAME MpiEnsemble.RanksWriteASingleProcesssBytes
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/mpi_ensemble.sh $<TARGET_FILE:silo> ${MPIEXEC_EXECUTABLE})
 endif()
 if(SILO_BUILD_TESTS OR SILO_FUZZ)
   add_subdirectory(tests/fuzz)

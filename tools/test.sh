@@ -3,11 +3,12 @@
 # format check, Release build + ctest, AddressSanitizer/UBSan build + ctest,
 # kill -9 trials on the Release binary (tools/kill_trials.sh, 4 a command),
 # then, where clang is present, the ThreadSanitizer stage (tools/tsan.sh: the
-# ensemble's, the DEM's and the CLI's thread tests on 2 threads) and each
-# libFuzzer harness for 10 s (tools/fuzz.sh). Under CI (CI=true) warnings
-# are errors.
+# ensemble's, the DEM's and the CLI's thread tests on 2 threads), each
+# libFuzzer harness for 10 s (tools/fuzz.sh), and the MPI build's ensemble
+# on 2 and 3 ranks against one process (tools/mpi.sh, which installs Open
+# MPI). Under CI (CI=true) warnings are errors.
 #   tools/test.sh                 every stage
-#   tools/test.sh --only STAGE    one stage: format | release | asan | kill | tsan | fuzz
+#   tools/test.sh --only STAGE    one stage: format | release | asan | kill | tsan | fuzz | mpi
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 only=""
@@ -16,8 +17,8 @@ case "${1:-}" in
   --only)
     only=${2:-}
     case "$only" in
-      format | release | asan | kill | tsan | fuzz) ;;
-      *) echo "tools/test.sh: --only takes format, release, asan, kill, tsan or fuzz (got '$only')" >&2; exit 2 ;;
+      format | release | asan | kill | tsan | fuzz | mpi) ;;
+      *) echo "tools/test.sh: --only takes format, release, asan, kill, tsan, fuzz or mpi (got '$only')" >&2; exit 2 ;;
     esac ;;
   *) echo "tools/test.sh: unknown argument '$1' (tools/test.sh [--only STAGE])" >&2; exit 2 ;;
 esac
@@ -62,4 +63,8 @@ fi
 if stage fuzz && with_clang; then
   echo "== fuzz (10 s a harness)"
   "$root/tools/fuzz.sh" 10
+fi
+if stage mpi; then
+  echo "== mpi (silo ensemble on 2 and 3 ranks against one process)"
+  "$root/tools/mpi.sh" "${werror[@]}"
 fi

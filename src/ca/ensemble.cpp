@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -182,11 +183,59 @@ std::string quantile_method(const EnsembleOptions& options) {
   return buf;
 }
 
+namespace {
+
+// One run as the merge needs it, and as a team's ranks send it: its
+// counters, |balance residual| and per layer z, p_v, p_h, p_w.
+struct RunPieces {
+  CaCounters counters;
+  double balance = 0.0;
+  std::vector<double> layer;  // 4 per layer: z, p_v, p_h, p_w
+
+  static std::size_t packed_bytes(std::size_t layers) {
+    return sizeof(CaCounters) + sizeof(double) * (1 + 4 * layers);
+  }
+  void pack(std::vector<char>& out) const {
+    const std::size_t at = out.size();
+    out.resize(at + packed_bytes(layer.size() / 4));
+    char* c = out.data() + at;
+    std::memcpy(c, &counters, sizeof counters);
+    std::memcpy(c + sizeof counters, &balance, sizeof balance);
+    std::memcpy(c + sizeof counters + sizeof balance, layer.data(), sizeof(double) * layer.size());
+  }
+  void unpack(const char* c, std::size_t layers) {
+    std::memcpy(&counters, c, sizeof counters);
+    std::memcpy(&balance, c + sizeof counters, sizeof balance);
+    layer.resize(4 * layers);
+    std::memcpy(layer.data(), c + sizeof counters + sizeof balance, sizeof(double) * layer.size());
+  }
+};
+
+void add_counters(CaCounters& sum, const CaCounters& c) {
+  sum.site_updates += c.site_updates;
+  sum.friction_fallbacks += c.friction_fallbacks;
+  sum.random_fallbacks += c.random_fallbacks;
+  sum.infeasible += c.infeasible;
+  sum.unphysical_layers += c.unphysical_layers;
+  sum.relaxed += c.relaxed;
+  sum.lateral_friction += c.lateral_friction;
+  sum.wall_reversed += c.wall_reversed;
+  sum.ring_supports += c.ring_supports;
+  sum.max_relax_factor = std::max(sum.max_relax_factor, c.max_relax_factor);
+}
+
+}  // namespace
+
 EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, const EnsembleOptions& options) {
   const std::size_t L = static_cast<std::size_t>(params.layers);
-  // stats[quantity][layer], quantity 0 = p_v, 1 = p_h, 2 = p_w
+  const EnsembleTeam& team = options.team;
+  if (team.ranks < 1 || team.rank < 0 || team.rank >= team.ranks || (team.ranks > 1 && !team.gather))
+    throw std::invalid_argument("run_ensemble: a team needs 0 <= rank < ranks and a gather");
+  const bool merges = team.rank == 0;
+  // stats[quantity][layer], quantity 0 = p_v, 1 = p_h, 2 = p_w; rank 0 only
   std::vector<std::vector<RunningStats>> stats(3);
   for (auto& quantity : stats) {
+    if (!merges) break;
     quantity.reserve(L);  // built in place: a copy would not keep the reserved values
     for (std::size_t k = 0; k < L; ++k)
       quantity.emplace_back(options.quantiles, options.exact_runs, options.runs);
@@ -194,44 +243,61 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
   EnsembleResult out;
   std::vector<double> z(L, 0.0);
   const int batch = std::max(1, 4 * options.threads);
-  std::vector<LayerProfile> slot(static_cast<std::size_t>(batch));
-  std::vector<CaCounters> slot_counters(static_cast<std::size_t>(batch));
-  std::vector<double> slot_balance(static_cast<std::size_t>(batch));
-  for (int first = 0; first < options.runs; first += batch) {
-    const int n = std::min(batch, options.runs - first);
+  std::vector<RunPieces> slot(static_cast<std::size_t>(batch));
+  std::vector<RunPieces> round_runs;  // a team's round, on rank 0
+  std::vector<char> packed;
+  const auto merge = [&](const RunPieces& r) {
+    for (std::size_t k = 0; k < L; ++k) {
+      z[k] = r.layer[4 * k];
+      for (int q = 0; q < 3; ++q) stats[std::size_t(q)][k].add(r.layer[4 * k + 1 + std::size_t(q)]);
+    }
+    add_counters(out.counters, r.counters);
+    out.max_balance_residual = std::max(out.max_balance_residual, r.balance);
+  };
+  const int per_round = batch * team.ranks;
+  for (int first = 0; first < options.runs; first += per_round) {
+    const int round = std::min(per_round, options.runs - first);
+    const int lo = std::min(round, team.rank * batch), n = std::min(round, lo + batch) - lo;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(options.threads)
     for (int b = 0; b < n; ++b) {
       CaRunOptions ro;
-      ro.seed = options.seed0 + static_cast<std::uint64_t>(first + b);
+      ro.seed = options.seed0 + static_cast<std::uint64_t>(first + lo + b);
       ro.keep_floor = false;
       const CaResult r = run_ca(lattice, params, ro);
-      slot[b] = ca_profile(lattice, r);
-      slot_counters[b] = r.counters;
-      slot_balance[b] = std::abs(r.balance_residual());
-    }
-    for (int b = 0; b < n; ++b) {  // merge in run order: thread-count independent
-      const LayerProfile& p = slot[b];
+      const LayerProfile prof = ca_profile(lattice, r);
+      RunPieces& piece = slot[std::size_t(b)];
+      piece.counters = r.counters;
+      piece.balance = std::abs(r.balance_residual());
+      piece.layer.resize(4 * L);
       for (std::size_t k = 0; k < L; ++k) {
-        z[k] = p.rows[k].z_m;
-        stats[0][k].add(p.rows[k].p_v_Pa);
-        stats[1][k].add(p.rows[k].p_h_Pa);
-        stats[2][k].add(p.rows[k].p_w_Pa);
+        const LayerRow& row = prof.rows[k];
+        piece.layer[4 * k] = row.z_m;
+        piece.layer[4 * k + 1] = row.p_v_Pa;
+        piece.layer[4 * k + 2] = row.p_h_Pa;
+        piece.layer[4 * k + 3] = row.p_w_Pa;
       }
-      const CaCounters& c = slot_counters[b];
-      out.counters.site_updates += c.site_updates;
-      out.counters.friction_fallbacks += c.friction_fallbacks;
-      out.counters.random_fallbacks += c.random_fallbacks;
-      out.counters.infeasible += c.infeasible;
-      out.counters.unphysical_layers += c.unphysical_layers;
-      out.counters.relaxed += c.relaxed;
-      out.counters.lateral_friction += c.lateral_friction;
-      out.counters.wall_reversed += c.wall_reversed;
-      out.counters.ring_supports += c.ring_supports;
-      out.counters.max_relax_factor = std::max(out.counters.max_relax_factor, c.max_relax_factor);
-      out.max_balance_residual = std::max(out.max_balance_residual, slot_balance[b]);
     }
-    if (options.progress) options.progress(first + n);
+    if (team.ranks == 1) {
+      for (int b = 0; b < n; ++b) merge(slot[std::size_t(b)]);  // in run order: thread-count independent
+    } else {
+      packed.clear();
+      for (int b = 0; b < n; ++b) slot[std::size_t(b)].pack(packed);
+      const std::vector<char> all = team.gather(packed);
+      if (merges) {
+        const std::size_t bytes = RunPieces::packed_bytes(L);
+        if (all.size() != bytes * std::size_t(round))
+          throw std::runtime_error("run_ensemble: a rank sent " + std::to_string(all.size()) +
+                                   " bytes for a round of " + std::to_string(round) + " runs");
+        round_runs.resize(std::size_t(round));
+        for (int b = 0; b < round; ++b) {
+          round_runs[std::size_t(b)].unpack(all.data() + bytes * std::size_t(b), L);
+          merge(round_runs[std::size_t(b)]);
+        }
+      }
+    }
+    if (options.progress && merges) options.progress(first + round);
   }
+  if (!merges) return out;
   for (std::size_t k = 0; k < L; ++k)
     out.profile.rows.push_back(
         {static_cast<int>(k), z[k], stats[0][k].mean(), stats[1][k].mean(), stats[2][k].mean()});

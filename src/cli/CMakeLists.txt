@@ -13,10 +13,18 @@ add_library(silo_cli STATIC
   dem_outputs.cpp
   cmd_deposit.cpp
   cmd_calibrate.cpp
-  cmd_compare.cpp)
+  cmd_compare.cpp
+  mpi_team.cpp)
 add_library(silo::cli ALIAS silo_cli)
 target_link_libraries(silo_cli PUBLIC silo::io silo::calibrate PRIVATE Boost::program_options silo_warnings)
 target_include_directories(silo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# -DSILO_MPI=ON: `mpirun -np P silo ensemble` shares the runs over the ranks
+# (mpi_team.cpp). Off, the binary has no MPI in it.
+if(SILO_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(silo_cli PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(silo_cli PUBLIC SILO_MPI=1)
+endif()
 add_executable(silo main.cpp)
 target_link_libraries(silo PRIVATE silo::cli silo_warnings)
 # The binary sits at build/<type>/bin/silo, where README and tools/ expect it.

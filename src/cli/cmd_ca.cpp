@@ -5,6 +5,7 @@
 
 #include "cli.hpp"
 #include "model_run.hpp"
+#include "mpi_team.hpp"
 #include "report.hpp"
 #include "silo/ca/ensemble.hpp"
 #include "silo/io/ca_result.hpp"
@@ -106,6 +107,7 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   eo.exact_runs = e.exact_runs;
   eo.seed0 = opts.seed.value_or(1);
   eo.threads = worker_threads(opts);
+  eo.team = mpi_team();
   const auto t_run = Clock::now();
   ProgressLine line;
   eo.progress = [&](int done) {
@@ -118,6 +120,7 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   };
   const ca::EnsembleResult r = ca::run_ensemble(in.lattice, in.setup.params, eo);
   line.finish();
+  if (eo.team.rank != 0) return {};  // rank 0 merged, and writes
   const double run_s = seconds_since(t_run);
   io::RunResult run = io::ensemble_result(in, r, e, eo, {seconds_since(t0), run_s, 0.0});
 
@@ -129,8 +132,8 @@ io::RunResult run_ensemble_files(const CommonOptions& opts, const io::Config& co
   std::vector<std::string> wrote{"ensemble_layers.csv", "ensemble_summary.json"};
   if (plot_profile(in.config, opts)) wrote.push_back("ensemble_profile.png");
   if (!opts.quiet) {
-    std::printf("ensemble: %d runs of %s on %d threads in %.3g s (%.3g site updates/s)\n", e.runs,
-                ca::to_string(in.setup.params.rule), eo.threads, run_s,
+    std::printf("ensemble: %d runs of %s on %d rank(s) x %d threads in %.3g s (%.3g site updates/s)\n",
+                e.runs, ca::to_string(in.setup.params.rule), eo.team.ranks, eo.threads, run_s,
                 run.summary["site_updates_per_s"].get<double>());
     print_wrote(opts, wrote);
   }

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "mpi_team.hpp"
 #include "silo/common/error.hpp"
 
 #ifndef SILO_VERSION
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   // A file size limit (ulimit -f) then fails the write with EFBIG, which the
   // atomic writer reports (exit 1, no file), instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  const MpiSession mpi(argc, argv);
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     print_main_help();
     return argc < 2 ? 2 : 0;
@@ -36,15 +38,22 @@ int main(int argc, char** argv) {
     std::cerr << "\n(see silo --help)\n";
     return 2;
   }
+  // Under mpirun every rank parses the same input and meets the same error:
+  // rank 0 alone reports it.
+  const bool speaks = mpi_rank() == 0;
   try {
-    const auto opts = parse_command_line(*cmd, argc - 1, argv + 1);
+    auto opts = parse_command_line(*cmd, argc - 1, argv + 1);
     if (!opts) return 0;
+    if (mpi_ranks() > 1 && cmd->name != std::string("ensemble"))
+      throw silo::InputError(std::string("only silo ensemble shares its work over MPI ranks; run silo ") +
+                             cmd->name + " without mpirun (or with -np 1)");
+    if (!speaks) opts->quiet = true;
     return cmd->run(*opts);
   } catch (const silo::InputError& e) {
-    std::cerr << "silo " << cmd->name << ": error: " << e.what() << "\n";
+    if (speaks) std::cerr << "silo " << cmd->name << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "silo " << cmd->name << ": failed: " << e.what() << "\n";
+    if (speaks) std::cerr << "silo " << cmd->name << ": failed: " << e.what() << "\n";
     return 1;
   }
 }

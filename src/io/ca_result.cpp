@@ -159,6 +159,7 @@ RunResult ensemble_result(const CaInputs& in, const ca::EnsembleResult& r, const
   s["runs"] = e.runs;
   s["seed0"] = eo.seed0;
   s["threads"] = eo.threads;
+  s["mpi_ranks"] = eo.team.ranks;
   s["quantiles"] = e.quantiles;
   s["exact_runs"] = e.exact_runs;
   s["quantile_method"] = ca::quantile_method(eo);

@@ -120,14 +120,29 @@ class RunningStats {
 // values, which oscillate with the phase, in p_h_layer_Pa and p_w_layer_Pa).
 LayerProfile ca_profile(const Lattice& lattice, const CaResult& result);
 
+// Several processes sharing one ensemble (MPI ranks: src/cli/mpi_team.cpp;
+// the automaton itself knows nothing of MPI). The runs go in rounds of
+// `ranks` batches; rank r computes the r-th batch of each round (seeds
+// consecutive within it) on its threads, and `gather` brings every rank's
+// packed runs to rank 0, concatenated in rank order, which is run order.
+// Rank 0 alone merges them, one run at a time in run order as a single
+// process does, so its statistics are a serial run's to the bit; the other
+// ranks return an empty result. The packed runs are raw bytes: every rank
+// must run the same build on the same kind of machine.
+struct EnsembleTeam {
+  int rank = 0, ranks = 1;
+  std::function<std::vector<char>(const std::vector<char>& mine)> gather;  // all ranks' bytes on rank 0
+};
+
 struct EnsembleOptions {
   int runs = 100;
   std::uint64_t seed0 = 0;
   int threads = 1;
   std::vector<double> quantiles{0.05, 0.5, 0.95};
   int exact_runs = default_exact_runs;  // more runs: quantiles from a QuantileSketch
-  // Called after each merged batch with the number of runs done.
+  // Called after each merged batch with the number of runs done (on rank 0).
   std::function<void(int done)> progress;
+  EnsembleTeam team;  // one process by default
 };
 
 // How run_ensemble computes the quantiles of these options, for the summary.
@@ -135,7 +150,7 @@ std::string quantile_method(const EnsembleOptions& options);
 
 struct EnsembleResult {
   // rows: z and the mean p_v, p_h, p_w; extra columns p_X_mean_Pa, p_X_std_Pa,
-  // p_X_qNN_Pa, p_X_max_Pa for X in v, h, w.
+  // p_X_qNN_Pa, p_X_max_Pa for X in v, h, w. Empty on a team's ranks but 0.
   LayerProfile profile;
   CaCounters counters;                // summed over the runs
   double max_balance_residual = 0.0;  // largest |balance residual| of any run
