@@ -6,18 +6,7 @@
 #   tools/mpi.sh [cmake args...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-packages=(libopenmpi-dev openmpi-bin)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "tools/mpi.sh: installing ${missing[*]}" >&2
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO=sudo
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+"$root/tools/deps.sh" libopenmpi-dev openmpi-bin
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S "$root" -B "$root/build/mpi" -DCMAKE_BUILD_TYPE=Release -DSILO_MPI=ON -DSILO_BUILD_TESTS=OFF \
   -DSILO_BUILD_BENCHMARKS=OFF "$@" >/dev/null
