@@ -7,6 +7,7 @@
 # usage: tools/same_outputs.sh BEFORE_SILO AFTER_SILO [COMMAND...] [-- SILO_ARGS...]
 #   COMMANDs default to: janssen ca ensemble deposit
 #   e.g. tools/same_outputs.sh /tmp/old/bin/silo build/release/bin/silo ca ensemble -- --threads 2
+# SILO_CONFIGS="a b" limits the run to configs/a.ini and configs/b.ini.
 set -uo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 BEFORE AFTER [COMMAND...] [-- ARGS...]" >&2; exit 2; }
 before=$1 after=$2
@@ -20,7 +21,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 status=0
-for cfg in "$root"/configs/*.ini; do
+configs=("$root"/configs/*.ini)
+if [ -n "${SILO_CONFIGS:-}" ]; then
+  configs=()
+  for n in $SILO_CONFIGS; do configs+=("$root/configs/$n.ini"); done
+fi
+for cfg in "${configs[@]}"; do
   name=$(basename "$cfg" .ini)
   for cmd in "${commands[@]}"; do
     for side in before after; do

@@ -111,4 +111,27 @@ static void BM_Ensemble(benchmark::State& state) {
 }
 BENCHMARK(BM_Ensemble)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The merge's cost per value (one run's one quantity in one layer): what
+// rank 0 of an MPI ensemble does alone (docs/performance.md). range(0) = 1:
+// the exact path (the value stored), 0: the sketch (exact_runs = 0).
+static void BM_MergeValue(benchmark::State& state) {
+  ca::RunningStats stats({0.05, 0.5, 0.95}, state.range(0) ? ca::default_exact_runs : 0);
+  double x = 1000.0;
+  std::int64_t added = 0;
+  for (auto _ : state) {
+    if (state.range(0) && stats.count() == ca::default_exact_runs) {  // stay on the exact path
+      state.PauseTiming();
+      stats = ca::RunningStats({0.05, 0.5, 0.95}, ca::default_exact_runs);
+      state.ResumeTiming();
+    }
+    x = x * 1.0000001 + 0.37;  // values that scatter, as a layer's runs do
+    stats.add(x);
+    ++added;
+  }
+  benchmark::DoNotOptimize(stats.mean());
+  state.counters["values_per_s"] =
+      benchmark::Counter(static_cast<double>(added), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MergeValue)->Arg(1)->Arg(0);
+
 BENCHMARK_MAIN();
