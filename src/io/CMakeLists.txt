@@ -18,7 +18,8 @@ add_library(silo_io
   ca_config.cpp
   footprint.cpp
   dem_config.cpp
-  deposit_config.cpp)
+  deposit_config.cpp
+  stl.cpp)
 add_library(silo::io ALIAS silo_io)
 target_link_libraries(silo_io PUBLIC silo::common silo::geometry silo::material silo::reference silo::ca silo::dem silo::deposit
   nlohmann_json::nlohmann_json)
