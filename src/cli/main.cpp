@@ -6,6 +6,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli.hpp"
 #include "mpi_team.hpp"
@@ -38,9 +39,15 @@ int main(int argc, char** argv) {
     std::cerr << "\n(see silo --help)\n";
     return 2;
   }
-  // Under mpirun every rank parses the same input and meets the same error:
-  // rank 0 alone reports it.
+  // Under mpirun every rank parses the same input and meets the same bad
+  // input: rank 0 alone reports it; a failure of another kind may be one
+  // rank's own, so every rank reports its own. Either way all ranks end
+  // together (mpi_abort), none left waiting for the others.
   const bool speaks = mpi_rank() == 0;
+  const auto fail = [&](int code) {
+    if (mpi_ranks() > 1) mpi_abort(code);
+    return code;
+  };
   try {
     auto opts = parse_command_line(*cmd, argc - 1, argv + 1);
     if (!opts) return 0;
@@ -51,9 +58,10 @@ int main(int argc, char** argv) {
     return cmd->run(*opts);
   } catch (const silo::InputError& e) {
     if (speaks) std::cerr << "silo " << cmd->name << ": error: " << e.what() << "\n";
-    return 2;
+    return fail(2);
   } catch (const std::exception& e) {
-    if (speaks) std::cerr << "silo " << cmd->name << ": failed: " << e.what() << "\n";
-    return 1;
+    std::cerr << "silo " << cmd->name << (speaks ? "" : " (rank " + std::to_string(mpi_rank()) + ")")
+              << ": failed: " << e.what() << "\n";
+    return fail(1);
   }
 }

@@ -1,6 +1,7 @@
 #include "mpi_team.hpp"
 
 #include <cstdint>
+#include <cstdlib>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -25,6 +26,11 @@ int mpi_ranks() {
   int n = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   return n;
+}
+
+void mpi_abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);  // MPI_Abort does not return; this keeps [[noreturn]] honest
 }
 
 namespace {
@@ -61,6 +67,7 @@ MpiSession::MpiSession(int&, char**&) {}
 MpiSession::~MpiSession() = default;
 int mpi_rank() { return 0; }
 int mpi_ranks() { return 1; }
+void mpi_abort(int code) { std::exit(code); }
 ca::EnsembleTeam mpi_team() { return {}; }
 
 #endif

@@ -20,6 +20,9 @@ class MpiSession {
 
 int mpi_rank();   // 0 without MPI
 int mpi_ranks();  // 1 without MPI
+// Ends every rank with exit status `code` (MPI_Abort): a rank that fails
+// alone would otherwise leave the others waiting in a collective forever.
+[[noreturn]] void mpi_abort(int code);
 // The team of this process's ranks: gather through MPI_Gatherv to rank 0.
 ca::EnsembleTeam mpi_team();
 
