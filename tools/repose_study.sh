@@ -8,7 +8,8 @@
 #   tools/repose_study.sh size             mu 0.5, mu_r 0.3: 1,000, 5,000 (seeds 1-3) and 20,000 grains (seed 1)
 # Results: RESULTS (default out/repose_study.tsv), one line a run:
 #   grains mu mu_r seed angle_deg r2 rings settled wall_s
-# then the summary (mean and sample standard deviation over the seeds).
+# then the summary: the mean and sample standard deviation over the seeds
+# whose heap settled (one that did not is counted, never averaged in).
 # The box side grows as grains^(1/3) from 0.36 m at 5,000, the pour lasts
 # grains / 1,500 s, and the stop test starts 0.5 s after it ends.
 set -euo pipefail
@@ -49,8 +50,8 @@ one() {  # grains mu mu_r seed: appends one line to $results
 import json, sys
 try:
     s = json.load(open(sys.argv[1]))
-except OSError:
-    print(sys.argv[2], "nan nan 0 no", sys.argv[3]); sys.exit()
+except OSError:  # killed or refused: no line, so that a resumed study runs it again
+    sys.exit()
 r = s.get("repose", {})
 settled = "yes" if s.get("stop", {}).get("reason") == "settled" else "no"
 print(sys.argv[2], f"{r.get('angle_deg', float('nan')):.2f} {r.get('r2', float('nan')):.3f} {r.get('rings', 0)}",
@@ -63,16 +64,22 @@ export silo results root
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c 'one $0 $1 $2 $3'
 
 /usr/bin/python3 - "$results" <<'PY'
-import collections, math, statistics, sys
+import collections, math, sys
 runs = collections.defaultdict(list)
 for line in open(sys.argv[1]):
     n, mu, mur, seed, angle, r2, rings, settled, wall = line.split()
     runs[(int(n), mu, mur)].append((float(angle), settled == "yes", float(wall)))
-print("grains  mu   mu_r  angle (deg)      seeds  settled  wall s")
+print("grains  mu   mu_r  angle (deg), settled runs   settled/runs  wall s")
 for (n, mu, mur), v in sorted(runs.items()):
-    a = [x[0] for x in v if not math.isnan(x[0])]
-    mean = statistics.mean(a) if a else float("nan")
-    sd = statistics.stdev(a) if len(a) > 1 else 0.0
-    print(f"{n:6d}  {mu:4} {mur:4}  {mean:5.1f} +- {sd:4.1f}    {len(v):3d}    {sum(x[1] for x in v):3d}    "
-          f"{statistics.mean(x[2] for x in v):6.0f}")
+    # a heap that did not settle is no result: the angle is of the settled runs only
+    a = [x[0] for x in v if x[1] and not math.isnan(x[0])]
+    wall = sum(x[2] for x in v) / len(v)
+    if not a:
+        print(f"{n:6d}  {mu:4} {mur:4}  not settled                  0/{len(v)}      {wall:6.0f}")
+        continue
+    mean = sum(a) / len(a)
+    # sample standard deviation by hand: statistics.stdev fails on some
+    # float inputs in Debian 12's Python 3.11
+    sd = math.sqrt(sum((x - mean) ** 2 for x in a) / (len(a) - 1)) if len(a) > 1 else 0.0
+    print(f"{n:6d}  {mu:4} {mur:4}  {mean:5.1f} +- {sd:4.1f}                {len(a)}/{len(v)}      {wall:6.0f}")
 PY
