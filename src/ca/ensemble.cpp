@@ -244,7 +244,7 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
   std::vector<double> z(L, 0.0);
   const int batch = std::max(1, 4 * options.threads);
   std::vector<RunPieces> slot(static_cast<std::size_t>(batch));
-  std::vector<RunPieces> round_runs;  // a team's round, on rank 0
+  RunPieces received;  // one run of a team's round, on rank 0
   std::vector<char> packed;
   const auto merge = [&](const RunPieces& r) {
     for (std::size_t k = 0; k < L; ++k) {
@@ -288,10 +288,9 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
         if (all.size() != bytes * std::size_t(round))
           throw std::runtime_error("run_ensemble: a rank sent " + std::to_string(all.size()) +
                                    " bytes for a round of " + std::to_string(round) + " runs");
-        round_runs.resize(std::size_t(round));
         for (int b = 0; b < round; ++b) {
-          round_runs[std::size_t(b)].unpack(all.data() + bytes * std::size_t(b), L);
-          merge(round_runs[std::size_t(b)]);
+          received.unpack(all.data() + bytes * std::size_t(b), L);
+          merge(received);
         }
       }
     }

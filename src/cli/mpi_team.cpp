@@ -36,10 +36,15 @@ void mpi_abort(int code) {
 namespace {
 
 // Every rank's bytes, concatenated in rank order, on rank 0 (empty elsewhere).
+// MPI counts bytes in an int: a round's runs must fit 2 GiB.
+void require_int_count(std::int64_t bytes) {
+  if (bytes > INT32_MAX)
+    throw std::runtime_error("ensemble: one round of runs exceeds MPI's 2 GiB message; use fewer threads");
+}
+
 std::vector<char> gather_to_root(const std::vector<char>& mine) {
   const int ranks = mpi_ranks(), rank = mpi_rank();
-  if (mine.size() > static_cast<std::size_t>(INT32_MAX))
-    throw std::runtime_error("ensemble: one round of runs exceeds MPI's 2 GiB message; use fewer threads");
+  require_int_count(static_cast<std::int64_t>(mine.size()));
   const int count = static_cast<int>(mine.size());
   std::vector<int> counts(rank == 0 ? static_cast<std::size_t>(ranks) : 0);
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -47,8 +52,7 @@ std::vector<char> gather_to_root(const std::vector<char>& mine) {
   std::vector<char> all;
   if (rank == 0) {
     const std::int64_t total = std::accumulate(counts.begin(), counts.end(), std::int64_t{0});
-    if (total > INT32_MAX)
-      throw std::runtime_error("ensemble: one round of runs exceeds MPI's 2 GiB message; use fewer threads");
+    require_int_count(total);
     for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
     all.resize(static_cast<std::size_t>(total));
   }

@@ -107,11 +107,11 @@ CaInputs prepare_ca(Config c, bool ensemble) {
   if (ensemble) {
     read_ensemble_setup(c);
     if (!ca::info(s.params.rule).stochastic) {
-      std::string words;
+      std::vector<ca::RuleInfo> stochastic;
       for (const auto& r : ca::rule_table())
-        if (r.stochastic) words += std::string(words.empty() ? "" : " or ") + r.word;
-      throw InputError(describe(c.raw, "ca.rule") + ": an ensemble needs a stochastic rule (" + words +
-                       "); try --set ca.rule=random");
+        if (r.stochastic) stochastic.push_back(r);
+      throw InputError(describe(c.raw, "ca.rule") + ": an ensemble needs a stochastic rule (" +
+                       word_list(stochastic, " or ") + "); try --set ca.rule=random");
     }
   }
   ca::Lattice lat(c.silo.section, s.lattice);
