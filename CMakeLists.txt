@@ -74,6 +74,7 @@ add_subdirectory(src/ca)
 add_subdirectory(src/dem)
 add_subdirectory(src/calibrate)
 add_subdirectory(src/io)
+add_subdirectory(src/peer)
 add_subdirectory(src/cli)
 
 if(SILO_BUILD_TESTS)

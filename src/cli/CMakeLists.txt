@@ -14,9 +14,10 @@ add_library(silo_cli STATIC
   cmd_deposit.cpp
   cmd_calibrate.cpp
   cmd_compare.cpp
+  cmd_peer.cpp
   mpi_team.cpp)
 add_library(silo::cli ALIAS silo_cli)
-target_link_libraries(silo_cli PUBLIC silo::io silo::calibrate PRIVATE Boost::program_options silo_warnings)
+target_link_libraries(silo_cli PUBLIC silo::io silo::peer silo::calibrate PRIVATE Boost::program_options silo_warnings)
 target_include_directories(silo_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # -DSILO_MPI=ON: `mpirun -np P silo ensemble` shares the runs over the ranks
 # (mpi_team.cpp). Off, the binary has no MPI in it.

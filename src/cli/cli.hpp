@@ -32,6 +32,7 @@ struct CommonOptions {
   bool resume = false;                     // --resume [FILE]
   std::filesystem::path resume_file;       // empty: the newest checkpoint in out_dir
   std::optional<double> max_memory_bytes;  // --max-memory: below the machine's available memory
+  std::vector<std::string> positional;     // the words after the command (kArguments)
 };
 
 // --threads, or every core.
@@ -48,6 +49,7 @@ enum OptionBit : unsigned {
   kResume = 1u << 2,
   kNoDem = 1u << 3,
   kAllowInvalid = 1u << 4,
+  kArguments = 1u << 5,  // words after the command (export/import: the peer, the dump files)
 };
 
 struct Command {
@@ -130,5 +132,7 @@ int run_dem(const CommonOptions& opts);
 int run_deposit(const CommonOptions& opts);
 int run_calibrate(const CommonOptions& opts);
 int run_compare(const CommonOptions& opts);
+int run_export(const CommonOptions& opts);
+int run_import(const CommonOptions& opts);
 
 }  // namespace silo::cli

@@ -37,6 +37,16 @@ const std::vector<Command>& commands() {
        run_calibrate, model | kThreads, "silo material reference ca dem calibrate output",
        "silo calibrate --config configs/compare_square.ini --out out/cal\n"
        "    the CA fitted to a DEM of the same silo (minutes: the DEM runs first): calibration.ini"},
+      {"export", "liggghts --config FILE --out DIR", "the silo's DEM as a LIGGGHTS-PUBLIC 3.8 deck",
+       run_export, kSeed | kArguments, "silo material dem",
+       "silo export liggghts --config configs/goda_ebert.ini --set dem.grains=20000 --out out/lig\n"
+       "    in.silo, the wall meshes and the lattice; run `liggghts -in in.silo` in out/lig"},
+      {"import", "liggghts DUMP... --config FILE --out DIR",
+       "measure LIGGGHTS dumps as silo dem does: dem_layers.csv", run_import,
+       kSeed | kAllowInvalid | kArguments, "silo material reference dem output",
+       "silo import liggghts out/lig/dump.atoms.* --config configs/goda_ebert.ini "
+       "--set dem.grains=20000 --out out/lig_import\n"
+       "    the band pressures, stress and packing of the deck's window, with the references"},
       {"check", "--config FILE", "validate the config and print the derived geometry", run_check, 0,
        "silo material reference ca ensemble deposit dem compare calibrate output",
        "silo check --config configs/lshape_polygon.ini\n"

@@ -172,6 +172,12 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   add(0, "max-memory", po::value<std::string>(&max_memory),
       "refuse a run estimated to need more (e.g. 4GiB; default: the memory available)");
   add(0, "quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
+  // The words after the command, for the commands that take them.
+  po::positional_options_description words;
+  if ((cmd.options & kArguments) != 0) {
+    all.add_options()("argument", po::value<std::vector<std::string>>(&o.positional)->composing());
+    words.add("argument", -1);
+  }
   // An implicit value is only taken from "--resume=FILE": join "--resume FILE".
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i + 1 < args.size(); ++i)
@@ -181,7 +187,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
     }
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(args).options(all).run(), vm);
+    po::store(po::command_line_parser(args).options(all).positional(words).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw InputError(std::string(e.what()) + " (see silo " + cmd.name + " --help)");

@@ -27,16 +27,6 @@
 namespace silo::dem {
 namespace {
 
-void add_moment(std::array<double, 6>& m, const Vec3& f, const Vec3& arm) {
-  // -(f arm^T), symmetrised: compressive contacts give positive diagonals.
-  m[0] -= f.x() * arm.x();
-  m[1] -= f.y() * arm.y();
-  m[2] -= f.z() * arm.z();
-  m[3] -= 0.5 * (f.x() * arm.y() + f.y() * arm.x());
-  m[4] -= 0.5 * (f.x() * arm.z() + f.z() * arm.x());
-  m[5] -= 0.5 * (f.y() * arm.z() + f.z() * arm.y());
-}
-
 constexpr std::uint32_t kChunk = 32;        // entries of a row tested at a time
 constexpr V3 kMinusZero{-0.0, -0.0, -0.0};  // partner torque of an entry that does not touch
 
@@ -203,7 +193,7 @@ void Engine::pair_pass(const Law& law) {
             store(force_e[e], cf.force);
             store(ptorque_e[e], pt);
             if constexpr (Record) {
-              add_moment(rec_.moment[i], to_vec3(cf.force), to_vec3(-arm_i * nrm));
+              add_contact_moment(rec_.moment[i], to_vec3(cf.force), to_vec3(-arm_i * nrm));
               rec_.elastic_J[i] += cf.e_elastic;
               rec_.contact_force_N[i] += std::sqrt(squared_norm(cf.force));
               ++rec_.contacts[i];
@@ -264,7 +254,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
         const Vec3 d = p_.pos[a] - p_.pos[i];
         const double h = 0.5 * (p_.radius[a] + p_.radius[i] - std::sqrt(d.squaredNorm()));
         const double arm = p_.radius[i] - h;
-        add_moment(rec_.moment[i], -lists_.force[e], arm * d.normalized());
+        add_contact_moment(rec_.moment[i], -lists_.force[e], arm * d.normalized());
         rec_.contact_force_N[i] += lists_.force[e].norm();
         ++rec_.contacts[i];
       }
@@ -300,7 +290,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       store(wall_force[e], cf.force);
       wall_point[e] = w.point;
       if constexpr (Record) {
-        add_moment(rec_.moment[i], to_vec3(cf.force), w.point - p_.pos[i]);
+        add_contact_moment(rec_.moment[i], to_vec3(cf.force), w.point - p_.pos[i]);
         rec_.elastic_J[i] += cf.e_elastic;
         rec_.contact_force_N[i] += std::sqrt(squared_norm(cf.force));
         ++rec_.contacts[i];

@@ -127,7 +127,13 @@ BandLayout make_bands(const Particles& p, const BandGeometry& g, double band_m) 
   return b;
 }
 
-void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
+BedSample bed_sample(const Engine& engine) {
+  const NeighbourLists& l = engine.lists();
+  return {engine.grains(), engine.record().moment, l.wall_offset,        l.wall_facet,
+          l.wall_force,    l.wall_point,           engine.setup().walls, engine.setup().gravity.norm()};
+}
+
+void add_sample(BandSums& s, const BedSample& bed, const BandLayout& layout) {
   const auto nb = static_cast<std::size_t>(layout.bands);
   if (s.samples == 0) {
     for (auto* v :
@@ -136,24 +142,22 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
     s.s_wx.assign(nb, {0.0, 0.0, 0.0});
     s.s_wy.assign(nb, {0.0, 0.0, 0.0});
   }
-  const Particles& p = engine.grains();
-  const NeighbourLists& l = engine.lists();
-  const GrainRecord& rec = engine.record();
-  const Walls& walls = engine.setup().walls;
-  const double g = engine.setup().gravity.norm();
+  const Particles& p = bed.grains;
+  const auto& moment = bed.moment;
+  const Walls& walls = bed.walls;
+  const double g = bed.gravity_m_s2;
   double weight = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     weight += p.mass[i] * g;
     const auto k = static_cast<std::size_t>(layout.band_of(p.pos[i].z()));
     const Vec3& v = p.vel[i];
-    s.s_xx[k] += rec.moment[i][0] + p.mass[i] * v.x() * v.x();
-    s.s_yy[k] += rec.moment[i][1] + p.mass[i] * v.y() * v.y();
-    s.s_zz[k] += rec.moment[i][2] + p.mass[i] * v.z() * v.z();
+    s.s_xx[k] += moment[i][0] + p.mass[i] * v.x() * v.x();
+    s.s_yy[k] += moment[i][1] + p.mass[i] * v.y() * v.y();
+    s.s_zz[k] += moment[i][2] + p.mass[i] * v.z() * v.z();
     s.solid_m3[k] += sphere_volume(p.radius[i]);
     if (layout.wall_zones) {
-      const double m[3] = {rec.moment[i][0] + p.mass[i] * v.x() * v.x(),
-                           rec.moment[i][1] + p.mass[i] * v.y() * v.y(),
-                           rec.moment[i][2] + p.mass[i] * v.z() * v.z()};
+      const double m[3] = {moment[i][0] + p.mass[i] * v.x() * v.x(), moment[i][1] + p.mass[i] * v.y() * v.y(),
+                           moment[i][2] + p.mass[i] * v.z() * v.z()};
       const Vec3& x = p.pos[i];
       auto add = [&](std::array<double, 3>& sum, double& vol) {
         for (int c = 0; c < 3; ++c) sum[c] += m[c];
@@ -162,9 +166,9 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
       if (x.x() < layout.zone_lo.x() || x.x() > layout.zone_hi.x()) add(s.s_wx[k], s.v_wx[k]);
       if (x.y() < layout.zone_lo.y() || x.y() > layout.zone_hi.y()) add(s.s_wy[k], s.v_wy[k]);
     }
-    for (std::uint32_t e = l.wall_offset[i]; e < l.wall_offset[i + 1]; ++e) {
-      const Vec3& f = l.wall_force[e];  // on the grain
-      const std::size_t facet = l.wall_facet[e];
+    for (std::uint32_t e = bed.wall_offset[i]; e < bed.wall_offset[i + 1]; ++e) {
+      const Vec3& f = bed.wall_force[e];  // on the grain
+      const std::size_t facet = bed.wall_facet[e];
       if (walls.is_floor(facet)) {
         s.floor_N += f.z();
         continue;
@@ -175,7 +179,7 @@ void add_sample(BandSums& s, const Engine& engine, const BandLayout& layout) {
       Vec3 down = Vec3(0, 0, -1) - n.z() * n;
       down /= down.norm();
       const double traction = -(f + normal * n).dot(down);
-      const auto kw = static_cast<std::size_t>(layout.band_of(l.wall_point[e].z()));
+      const auto kw = static_cast<std::size_t>(layout.band_of(bed.wall_point[e].z()));
       s.wall_normal_N[kw] += normal;
       s.wall_vertical_N[kw] += traction;
       s.wall_normal_N_total += normal;

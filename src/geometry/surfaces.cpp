@@ -57,8 +57,9 @@ void mark_nesting(Cdt& cdt) {
   }
 }
 
-// The plane polygon `outline` less `hole` at height z, facing up.
-std::vector<Triangle> plate(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole, double z) {
+}  // namespace
+
+std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole, double z) {
   Cdt cdt;
   insert_loop(cdt, outline);
   if (!hole.empty()) insert_loop(cdt, hole);
@@ -72,6 +73,8 @@ std::vector<Triangle> plate(const std::vector<Vec2>& outline, const std::vector<
   }
   return out;
 }
+
+namespace {
 
 // The quad p0 p1 q1 q0 (p along the lower rim, q above it) as two triangles;
 // for a counter-clockwise rim seen from above the normal points out of the
@@ -117,13 +120,15 @@ SiloSurfaces silo_surfaces(const SiloGeometry& g, int outlet_segments) {
   const std::vector<Vec2>& rim = g.section.vertices();
   side_band(s.walls, at_height(rim, 0.0), at_height(rim, g.height_m));
   const std::vector<Vec2> hole = outlet_outline(g.outlet, outlet_segments);
+  const double floor_z = g.has_hopper() ? -g.hopper_height_m : 0.0;
+  if (!hole.empty()) s.outlet = plane_polygon(hole, {}, floor_z);
   if (!g.has_hopper()) {
-    s.floor = plate(rim, hole, 0.0);
+    s.floor = plane_polygon(rim, hole, 0.0);
     return s;
   }
   const SiloSection bottom = g.section.scaled(g.hopper_scale(g.hopper_height_m), g.outlet.centre);
   side_band(s.hopper, at_height(bottom.vertices(), -g.hopper_height_m), at_height(rim, 0.0));
-  s.floor = plate(bottom.vertices(), hole, -g.hopper_height_m);
+  s.floor = plane_polygon(bottom.vertices(), hole, floor_z);
   return s;
 }
 

@@ -12,7 +12,6 @@
 #include "silo/io/summary.hpp"
 
 namespace silo::io {
-namespace {
 
 // A settled bed's wall and floor forces carry its weight to within the
 // window's residual motion: the stop test asks for an unbalanced-force ratio
@@ -21,6 +20,21 @@ namespace {
 // for the dem_heap.ini heap). A larger balance error means grains still
 // falling or bouncing in the window.
 constexpr double kBalanceTolerance = 0.02;
+
+void add_balance_reason(Validity& v, double balance_error) {
+  if (!std::isfinite(balance_error)) {
+    v.reasons.push_back("no weight in the silo to balance (no grain inserted yet, or none sampled)");
+  } else if (!(std::abs(balance_error) <= kBalanceTolerance)) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the wall and floor forces carry the weight to %.3g, more than the tolerance %g: the bed "
+                  "was still moving in the averaging window",
+                  balance_error, kBalanceTolerance);
+    v.reasons.push_back(buf);
+  }
+}
+
+namespace {
 
 // The reasons a finished fill is not a result (issue 16).
 Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, double balance_error) {
@@ -40,15 +54,7 @@ Validity fill_validity(const dem::FillResult& r, const dem::DemParams& p, double
                   static_cast<unsigned long long>(p.grains));
     v.reasons.push_back(buf);
   }
-  if (!std::isfinite(balance_error)) {
-    v.reasons.push_back("no weight in the silo to balance (no grain inserted yet, or none sampled)");
-  } else if (!(std::abs(balance_error) <= kBalanceTolerance)) {
-    std::snprintf(buf, sizeof buf,
-                  "the wall and floor forces carry the weight to %.3g, more than the tolerance %g: the bed "
-                  "was still moving in the averaging window",
-                  balance_error, kBalanceTolerance);
-    v.reasons.push_back(buf);
-  }
+  add_balance_reason(v, balance_error);
   return v;
 }
 
@@ -139,7 +145,9 @@ nlohmann::json sizes_json(const RadiusDistribution& d, bool per_pair) {
   return j;
 }
 
-nlohmann::json params_json(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built) {
+}  // namespace
+
+nlohmann::json dem_params_json(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built) {
   const auto& setup = built.engine.setup();
   return {{"contact", p.contact},
           {"sizes", sizes_json(dem::grain_sizes(p, c.material.grain_diameter_m), setup.per_pair_constants)},
@@ -156,6 +164,8 @@ nlohmann::json params_json(const Config& c, const dem::DemParams& p, const dem::
           {"skin_m", setup.skin_m}};
 }
 
+namespace {
+
 // Timing and throughput of the steps this process ran.
 void add_timing(nlohmann::json& s, const dem::Engine& engine, const DemRunLog& log) {
   const double n = double(engine.grains().size());
@@ -171,60 +181,68 @@ void add_timing(nlohmann::json& s, const dem::Engine& engine, const DemRunLog& l
 
 }  // namespace
 
-RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built,
-                     const dem::FillResult& r, const DemRunLog& log) {
-  const dem::Engine& engine = built.engine;
-  const dem::Inserter* inserter = built.inserter ? &*built.inserter : nullptr;
-  const std::size_t n = engine.grains().size();
+RunResult dem_band_result(const Config& c, const dem::DemParams& p, const dem::BandLayout& layout,
+                          const dem::BandSums& sums, const std::string& command) {
   RunResult out;
-  out.profile = dem::band_profile(r.sums, r.layout);
+  out.profile = dem::band_profile(sums, layout);
   // A bed that has not settled (a short run) may have no bulk slab to measure.
-  const double phi_ref = r.layout.packing_bulk > 0 ? r.layout.packing_bulk : c.reference.packing_fraction;
+  const double phi_ref = layout.packing_bulk > 0 ? layout.packing_bulk : c.reference.packing_fraction;
   auto ref = make_reference_setup(c, phi_ref);
   // EN 1991-4's h_c is the settled fill's height above the floor or the
   // hopper top (z = 0 in DEM coordinates), not the wall's; the hopper's bands
   // get the hopper references, the transition lying h_c below the surface.
-  set_fill_height(ref, r.layout.surface_z_m);
+  set_fill_height(ref, layout.surface_z_m);
   add_reference_columns(out.profile, ref);
   out.fit = fit_p_h(out.profile, p.wall_friction, c.silo.section.hydraulic_radius_m(), &ref);
 
-  const double samples = std::max(1, r.sums.samples);
+  const double samples = std::max(1, sums.samples);
   RunTotals& t = out.totals;
-  t.weight_N = r.sums.weight_N;
-  t.floor_N = r.sums.floor_N / samples;
-  t.wall_vertical_N = r.sums.wall_vertical_N_total / samples;
-  t.wall_normal_N = r.sums.wall_normal_N_total / samples;
-  t.wall_fraction = r.sums.wall_vertical_N_total / samples / r.sums.weight_N;
-  t.balance_error = (r.sums.floor_N + r.sums.wall_vertical_N_total) / samples / r.sums.weight_N - 1.0;
-  out.validity = fill_validity(r, p, t.balance_error);
+  t.weight_N = sums.weight_N;
+  t.floor_N = sums.floor_N / samples;
+  t.wall_vertical_N = sums.wall_vertical_N_total / samples;
+  t.wall_normal_N = sums.wall_normal_N_total / samples;
+  t.wall_fraction = sums.wall_vertical_N_total / samples / sums.weight_N;
+  t.balance_error = (sums.floor_N + sums.wall_vertical_N_total) / samples / sums.weight_N - 1.0;
 
-  nlohmann::json s = summary_header("dem", c, ref);
-  s["dem"] = params_json(c, p, built);
-  s["counts"] = {{"grains", n},
-                 {"steps", engine.steps()},
-                 {"neighbour_builds", engine.lists().builds},
-                 {"bands", r.layout.bands},
-                 {"samples", r.sums.samples}};
-  s["stop"] = {{"reason", dem::to_string(r.stop)},
-               {"time_s", r.stop_time_s},
-               {"unbalanced_ratio", r.at_stop.unbalanced},
-               {"kinetic_ratio", r.at_stop.kinetic_ratio},
-               {"end_time_s", engine.time_s()}};
+  nlohmann::json s = summary_header(command.c_str(), c, ref);
   s["totals"] = {
       {"weight_N", t.weight_N},
       {"floor_N", t.floor_N},
       {"wall_vertical_N", t.wall_vertical_N},
       {"wall_normal_N", t.wall_normal_N},
-      {"floor_fraction", r.sums.floor_N / samples / r.sums.weight_N},
+      {"floor_fraction", sums.floor_N / samples / sums.weight_N},
       {"wall_fraction", t.wall_fraction},
       {"balance_error", t.balance_error},
       {"balance_tolerance", kBalanceTolerance},
       {"mobilised_wall_friction",
-       r.sums.wall_normal_N_total > 0 ? r.sums.wall_vertical_N_total / r.sums.wall_normal_N_total : 0.0}};
-  s["packing"] = {{"bulk", r.layout.packing_bulk},
+       sums.wall_normal_N_total > 0 ? sums.wall_vertical_N_total / sums.wall_normal_N_total : 0.0}};
+  s["packing"] = {{"bulk", layout.packing_bulk},
                   {"references", phi_ref},
-                  {"surface_height_m", r.layout.surface_z_m},
+                  {"surface_height_m", layout.surface_z_m},
                   {"rule", "H_fill = V_solid / (A phi_bulk), phi_bulk over 0.2..0.8 of the top height"}};
+  s["fit"] = {{"p_h", fit_json(out.fit)}};
+  s["counts"] = {{"bands", layout.bands}, {"samples", sums.samples}};
+  out.packing_fraction = phi_ref;
+  out.grain_diameter_m = c.material.grain_diameter_m;
+  out.summary = std::move(s);
+  return out;
+}
+
+RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built,
+                     const dem::FillResult& r, const DemRunLog& log) {
+  const dem::Engine& engine = built.engine;
+  const dem::Inserter* inserter = built.inserter ? &*built.inserter : nullptr;
+  const std::size_t n = engine.grains().size();
+  RunResult out = dem_band_result(c, p, r.layout, r.sums, "dem");
+  out.validity = fill_validity(r, p, out.totals.balance_error);
+  nlohmann::json& s = out.summary;
+  s["dem"] = dem_params_json(c, p, built);
+  s["counts"].update({{"grains", n}, {"steps", engine.steps()}, {"neighbour_builds", engine.lists().builds}});
+  s["stop"] = {{"reason", dem::to_string(r.stop)},
+               {"time_s", r.stop_time_s},
+               {"unbalanced_ratio", r.at_stop.unbalanced},
+               {"kinetic_ratio", r.at_stop.kinetic_ratio},
+               {"end_time_s", engine.time_s()}};
   s["energy"] = {{"inserted_J", log.energy_inserted_J},
                  {"balance_error_J", log.energy_error_J},
                  {"balance_error_relative_to_inserted",
@@ -249,15 +267,10 @@ RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEn
                       {"resumed_from", log.resumed_from},
                       {"resumed_at_step", log.first_step},
                       {"extended", extended_json(log.extended)}};
-  s["fit"] = {{"p_h", fit_json(out.fit)}};
   add_timing(s, engine, log);
   out.validity.add_to(s);
-
-  out.packing_fraction = phi_ref;
-  out.grain_diameter_m = c.material.grain_diameter_m;
   out.counts = s["counts"];
   out.seconds = log.times.elapsed_s;
-  out.summary = std::move(s);
   return out;
 }
 

@@ -86,6 +86,9 @@ TEST(SiloSurfaces, FlatFloorWithAnOutletInAnLShape) {
   }
   // Open only at the top rim and around the outlet.
   EXPECT_NEAR(open_rim_length({&s.walls, &s.floor}), g.section.perimeter_m() + perimeter(hole), 1e-12);
+  // The plug fills the hole exactly: with it the silo is closed but for its top.
+  EXPECT_NEAR(area(s.outlet), shoelace(hole), tol);
+  EXPECT_NEAR(open_rim_length({&s.walls, &s.floor, &s.outlet}), g.section.perimeter_m(), 1e-12);
 }
 
 TEST(SiloSurfaces, HopperUnderASquareWithARectangularOutlet) {
@@ -109,6 +112,9 @@ TEST(SiloSurfaces, HopperUnderASquareWithARectangularOutlet) {
     EXPECT_LT(n.x() * mid.x() + n.y() * mid.y(), 0.0);
   }
   EXPECT_NEAR(open_rim_length({&s.walls, &s.hopper, &s.floor}), 4.0 + 2 * (0.2 + 0.1), 1e-9);
+  EXPECT_NEAR(area(s.outlet), 0.2 * 0.1, 1e-12);
+  for (const Triangle& t : s.outlet) EXPECT_NEAR(t.normal().z(), 1.0, 1e-12);
+  EXPECT_NEAR(open_rim_length({&s.walls, &s.hopper, &s.floor, &s.outlet}), 4.0, 1e-9);
 }
 
 TEST(SiloSurfaces, NoOutletClosesTheFloor) {
@@ -117,6 +123,7 @@ TEST(SiloSurfaces, NoOutletClosesTheFloor) {
   const SiloSurfaces s = silo_surfaces(g);
   EXPECT_NEAR(area(s.floor), g.section.area_m2(), tol);
   EXPECT_TRUE(outlet_outline(g.outlet).empty());
+  EXPECT_TRUE(s.outlet.empty());
   EXPECT_NEAR(open_rim_length({&s.walls, &s.floor}), g.section.perimeter_m(), 1e-12);
 }
 

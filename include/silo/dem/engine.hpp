@@ -63,6 +63,18 @@ struct GrainRecord {
   std::vector<std::uint32_t> contacts;  // number of touching contacts
 };
 
+// Adds -(f arm^T), symmetrised, to a grain's moment: f the force on the
+// grain at the contact, arm the contact point less the grain's centre.
+// Compressive contacts give positive diagonals.
+inline void add_contact_moment(std::array<double, 6>& m, const Vec3& f, const Vec3& arm) {
+  m[0] -= f.x() * arm.x();
+  m[1] -= f.y() * arm.y();
+  m[2] -= f.z() * arm.z();
+  m[3] -= 0.5 * (f.x() * arm.y() + f.y() * arm.x());
+  m[4] -= 0.5 * (f.x() * arm.z() + f.z() * arm.x());
+  m[5] -= 0.5 * (f.y() * arm.z() + f.z() * arm.y());
+}
+
 template <class R, class F>
 requires std::same_as<std::remove_const_t<R>, GrainRecord>
 void for_each_array(R& r, F&& f) { f(r.moment), f(r.elastic_J), f(r.contact_force_N), f(r.contacts); }

@@ -36,6 +36,8 @@
 // hopper's volume.
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "silo/common/layer_profile.hpp"
@@ -115,8 +117,28 @@ void band_sums_fields(S& s, F&& f) {
   f(s.floor_N), f(s.wall_vertical_N_total), f(s.wall_normal_N_total), f(s.weight_N), f(s.samples);
 }
 
-// Adds one sample; the engine's last step must have been a recording step.
-void add_sample(BandSums& sums, const Engine& engine, const BandLayout& layout);
+// What a sample reads of a bed: its grains, each grain's contact moment
+// -sum_c f_c (x_c - x_p)^T (xx, yy, zz, xy, xz, yz; the engine's
+// GrainRecord::moment) and its wall contacts, by grain (offsets into the
+// facet, force-on-the-grain and contact-point arrays). The engine gives its
+// own (bed_sample); `silo import liggghts` builds one from LIGGGHTS' dumps,
+// so both are measured by the same code.
+struct BedSample {
+  const Particles& grains;
+  std::span<const std::array<double, 6>> moment;
+  std::span<const std::uint32_t> wall_offset, wall_facet;
+  std::span<const Vec3> wall_force, wall_point;
+  const Walls& walls;
+  double gravity_m_s2 = 9.81;
+};
+// The engine's bed; its last step must have been a recording step.
+BedSample bed_sample(const Engine& engine);
+
+// Adds one sample.
+void add_sample(BandSums& sums, const BedSample& bed, const BandLayout& layout);
+inline void add_sample(BandSums& sums, const Engine& engine, const BandLayout& layout) {
+  add_sample(sums, bed_sample(engine), layout);
+}
 
 // Averages of the samples as a profile: the standard columns plus
 // sigma_h_Pa, K_stress (sigma_h/sigma_v), K_wall (p_h/p_v), packing, grains,

@@ -21,11 +21,16 @@ struct SiloSurfaces {
   std::vector<Triangle> walls;   // the prismatic part's sides, z = 0 .. height
   std::vector<Triangle> hopper;  // the hopper's sides, z = -hopper_height .. 0 (none for a flat floor)
   std::vector<Triangle> floor;   // the flat floor, or the hopper's bottom plate, less the outlet
+  std::vector<Triangle> outlet;  // the outlet's plug at the floor's level (none without an outlet)
 };
 
 // A circular outlet is cut as a polygon of outlet_segments sides with the
 // circle's area (as silo.circle_mode = area makes a circular section).
 SiloSurfaces silo_surfaces(const SiloGeometry& g, int outlet_segments = 48);
+
+// The plane polygon `outline` (counter-clockwise) less `hole` (none if
+// empty) at height z, as triangles facing up (constrained Delaunay).
+std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole, double z);
 
 // The outlet's outline at the floor's level as a counter-clockwise polygon
 // (empty without an outlet): the hole silo_surfaces cuts.

@@ -30,6 +30,20 @@ struct DemRunLog {
   RunTimes times;  // run_s and cpu_s of the steps in this process
 };
 
+// The part of a DEM result that the band sums give, for `silo dem` and
+// `silo import liggghts` alike: the profile with its references, the fit of
+// p_h, the totals; the summary's header (`command`), "totals", "packing",
+// "fit" and "counts" (bands, samples). Its validity is empty.
+RunResult dem_band_result(const Config& c, const dem::DemParams& p, const dem::BandLayout& layout,
+                          const dem::BandSums& sums, const std::string& command);
+// A settled bed's wall and floor forces carry its weight to 2 %: a larger
+// (or no) balance is a reason the result is not valid.
+void add_balance_reason(Validity& v, double balance_error);
+
+// The summary's "dem": the law, its constants, the grain sizes, dt and the
+// contact time silo dem ran with.
+nlohmann::json dem_params_json(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built);
+
 RunResult dem_result(const Config& c, const dem::DemParams& p, const dem::SiloEngine& built,
                      const dem::FillResult& r, const DemRunLog& log);
 
