@@ -75,7 +75,8 @@ int run_import(const CommonOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
   require_peer(opts);
   if (opts.positional.size() < 2)
-    throw InputError("silo import liggghts: name the dump files (dump.atoms.*)");
+    throw InputError(
+        "silo import liggghts: name the dump files (dump.atoms.*, and mesh_forces.txt for the walls' check)");
   const io::Config c = load_config(opts);
   const dem::DemParams p = peer_params(opts, c);
   const dem::SiloEngine built = peer_engine(c, p);
@@ -105,6 +106,11 @@ int run_import(const CommonOptions& opts) {
     dem::add_sample(sums, bed.view(s, setup.walls, g), layout);
     log.split_grains = std::max(log.split_grains, bed.split_grains);
     log.lost_wall_contacts += bed.unplaced;
+    if (s.mesh_force_N) {
+      Vec3 grains(0, 0, 0);
+      for (const Vec3& f : s.wall_force) grains += f;
+      log.mesh_mismatch = std::max(log.mesh_mismatch, (grains + *s.mesh_force_N).norm() / grains.norm());
+    }
   }
   const dem::Particles& last = snaps.back().grains;
   double kinetic = 0.0, mgd = 0.0;

@@ -104,11 +104,36 @@ std::size_t column(Lines& in, const std::vector<std::string>& names, const std::
   return static_cast<std::size_t>(it - names.begin());
 }
 
+// mesh_forces.txt of the deck's fix ave/time: per step, each mesh's force
+// (x, y, z per mesh); their sum per step.
+void read_mesh_forces(const std::string& text, const std::string& what, std::map<std::uint64_t, Vec3>& out) {
+  Lines in{text, what};
+  std::string line;
+  in.next(line);  // "# Time-averaged data for fix meshf"
+  const std::string names = in.expect("# TimeStep");
+  std::istringstream cols(names);
+  std::size_t n = 0;
+  for (std::string w; cols >> w;) ++n;
+  if (n == 0 || n % 3 != 0) in.fail(std::to_string(n) + " force columns, not three per mesh");
+  while (in.pos < text.size()) {
+    const std::vector<double> v = in.numbers(n + 1);
+    Vec3 sum(0, 0, 0);
+    for (std::size_t k = 0; k < n; ++k) sum[static_cast<int>(k % 3)] += v[k + 1];
+    if (!out.emplace(static_cast<std::uint64_t>(v[0]), sum).second)
+      in.fail("step " + std::to_string(static_cast<std::uint64_t>(v[0])) + " is given twice");
+  }
+}
+
 }  // namespace
 
 std::vector<Snapshot> read_dumps(const std::vector<std::pair<std::string, std::string>>& files) {
   std::map<std::uint64_t, Snapshot> steps;
+  std::map<std::uint64_t, Vec3> mesh_force;
   for (const auto& [what, text] : files) {
+    if (text.rfind("# Time-averaged data for fix meshf", 0) == 0) {
+      read_mesh_forces(text, what, mesh_force);
+      continue;
+    }
     for_each_block(
         text, what,
         [&](Lines& in, std::uint64_t step, std::uint64_t rows, bool atoms,
@@ -185,7 +210,10 @@ std::vector<Snapshot> read_dumps(const std::vector<std::pair<std::string, std::s
         });
   }
   std::vector<Snapshot> out;
-  for (auto& [step, s] : steps) out.push_back(std::move(s));
+  for (auto& [step, s] : steps) {
+    if (const auto it = mesh_force.find(step); it != mesh_force.end()) s.mesh_force_N = it->second;
+    out.push_back(std::move(s));
+  }
   return out;
 }
 

@@ -10,6 +10,10 @@
 namespace silo::peer {
 namespace {
 
+// mesh_forces.txt carries 6 digits (fix ave/time's %g): the grains' and the
+// meshes' forces, the two sides of the same contacts, agree to that.
+constexpr double kMeshTolerance = 1e-4;
+
 io::Validity import_validity(const dem::DemParams& p, std::size_t grains, const ImportLog& log,
                              double balance) {
   io::Validity v;
@@ -33,6 +37,14 @@ io::Validity import_validity(const dem::DemParams& p, std::size_t grains, const 
         "%zu grain states carry a wall force but touch no wall of the config's silo: the dumps are of "
         "another silo",
         log.lost_wall_contacts);
+    v.reasons.push_back(buf);
+  }
+  if (log.mesh_mismatch > kMeshTolerance) {
+    std::snprintf(
+        buf, sizeof buf,
+        "the grains' wall forces and the meshes' (mesh_forces.txt) differ by %.3g of their total (tolerance "
+        "%g): the files are of different runs",
+        log.mesh_mismatch, kMeshTolerance);
     v.reasons.push_back(buf);
   }
   io::add_balance_reason(v, balance);
@@ -62,6 +74,8 @@ io::RunResult imported_result(const io::Config& c, const dem::DemParams& p, cons
        "a grain on several facets: each facet's normal force from the contact law at its overlap, the "
        "tangential rest shared over the facets' planes by least squares"},
       {"wall_forces_off_the_silo", log.lost_wall_contacts},
+      {"mesh_force_mismatch", log.mesh_mismatch >= 0 ? nlohmann::json(log.mesh_mismatch) : nlohmann::json()},
+      {"mesh_force_tolerance", kMeshTolerance},
       {"seconds", log.seconds}};
   out.validity.add_to(s);
   out.counts = s["counts"];

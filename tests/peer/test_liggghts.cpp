@@ -202,7 +202,7 @@ namespace {
 
 std::vector<std::pair<std::string, std::string>> tiny_dumps() {
   std::vector<std::pair<std::string, std::string>> files;
-  for (const char* f : {"dump.atoms.85500", "dump.atoms.87400"})
+  for (const char* f : {"dump.atoms.85500", "mesh_forces.txt", "dump.atoms.87400"})
     files.emplace_back(f, test::slurp_file(kData / f));
   return files;
 }
@@ -232,6 +232,12 @@ TEST(LiggghtsImport, TheDumpOfTheExportedDeckBalancesAndSplitsWallForcesExactly)
   std::size_t split = 0;
   for (const peer::Snapshot& s : snaps) {
     ASSERT_EQ(s.grains.size(), 40u);
+    // The meshes' forces (mesh/surface/stress) are the grains' wall forces
+    // with the sign turned, to their 6 printed digits.
+    ASSERT_TRUE(s.mesh_force_N.has_value());
+    Vec3 on_grains(0, 0, 0);
+    for (const Vec3& f : s.wall_force) on_grains += f;
+    EXPECT_LT((on_grains + *s.mesh_force_N).norm(), 1e-5 * on_grains.norm());
     const peer::ImportedBed bed = peer::import_bed(s, setup);
     EXPECT_EQ(bed.unplaced, 0u);
     split += bed.split_grains;
@@ -327,6 +333,9 @@ TEST(LiggghtsImport, BadDumpsAreRefusedWithTheFileAndLine) {
       "c_pl[1]\n",
       "a local dump");
   refused("hello\n", "bad.dump:1: expected 'ITEM: TIMESTEP'");
+  refused("# Time-averaged data for fix meshf\n# TimeStep a b\n1 2 3\n", "bad.dump:2: 2 force columns");
+  refused("# Time-averaged data for fix meshf\n# TimeStep a b c\n1 2 3\n",
+          "bad.dump:3: 3 values where the header names 4");
 }
 
 TEST(LiggghtsCli, ExportThenImportOnTheCommittedDumps) {
@@ -346,6 +355,18 @@ TEST(LiggghtsCli, ExportThenImportOnTheCommittedDumps) {
   EXPECT_EQ(s["import"]["files"], 2);
   EXPECT_EQ(s["counts"]["grains"], 40);
   EXPECT_TRUE(std::filesystem::exists(out / "imp" / "dem_layers.csv"));
+  EXPECT_TRUE(s["import"]["mesh_force_mismatch"].is_null());  // not given
+
+  // mesh_forces.txt of another run: the walls' check fails, the result is not valid.
+  std::string mesh = test::slurp_file(kData / "mesh_forces.txt");
+  mesh.replace(mesh.find("-0.0512275"), 10, "-0.0612275");
+  { std::ofstream(out / "mesh_forces.txt") << mesh; }
+  r = test::run_silo("import liggghts " + (kData / "dump.atoms.85500").string() + " " +
+                         (kData / "dump.atoms.87400").string() + " " + (out / "mesh_forces.txt").string() +
+                         " --quiet --config " + cfg + " --out " + (out / "imp2").string(),
+                     "imp2");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("differ by 0.196 of their total"), std::string::npos) << r.err;
 
   // Refusals: exit status 2 and a message that names what is wrong.
   r = test::run_silo("export lammps --config " + cfg + " --out " + (out / "x").string(), "bad_peer");

@@ -7,6 +7,7 @@
 // docs/liggghts.md gives the mapping, key by key, and what differs.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,13 +46,16 @@ struct Snapshot {
   dem::Particles grains;  // id = LIGGGHTS id - 1, sorted by id
   std::vector<Vec3> wall_force;
   std::vector<std::array<double, 6>> pair_moment;  // xx yy zz xy xz yz, N m
+  // The sum of the meshes' forces at this step (mesh/surface/stress, the
+  // deck's mesh_forces.txt), when that file is given: minus the sum of
+  // wall_force, up to its 6 printed digits.
+  std::optional<Vec3> mesh_force_N;
 };
 
 // The snapshots of LIGGGHTS text dumps, given as (name, text): atom dumps
 // (ITEM: ATOMS with the columns the deck dumps, in any order; one step or
-// more per file), sorted by step. Throws InputError naming the file and
-// line (a malformed block, a missing column, a bad number, a step or a
-// grain given twice).
+// more per file), sorted by step, and the deck's mesh_forces.txt if given. Throws InputError naming the file
+// and line (a malformed block, a missing column, a bad number, a step or a grain given twice).
 std::vector<Snapshot> read_dumps(const std::vector<std::pair<std::string, std::string>>& files);
 
 // The snapshot as silo dem's measurement sees a bed: the moments of every
@@ -76,6 +80,9 @@ struct ImportLog {
   std::uint64_t first_step = 0, last_step = 0;
   std::size_t grains = 0;  // of the last snapshot
   std::size_t split_grains = 0, lost_wall_contacts = 0;
+  // |sum of the grains' wall forces + the meshes' forces| / |the grains'|,
+  // the largest over the snapshots with a mesh force; -1 without any.
+  double mesh_mismatch = -1.0;
   double kinetic_ratio = 0.0;  // E_kin / (N m g d) of the last snapshot
   double seconds = 0.0;
 };
