@@ -49,8 +49,8 @@ if [ -z "${REPORT_ONLY:-}" ]; then
       touch "$run/done"
     fi
     [ -f "$run/import/dem_summary.json" ] ||
-      "$SILO" import liggghts "$run"/dump.atoms.* --quiet --allow-unsettled --config "$CONFIG" "${sets[@]}" \
-        --out "$run/import"
+      "$SILO" import liggghts "$run"/dump.atoms.* $([ -f "$run/mesh_forces.txt" ] && echo "$run/mesh_forces.txt") \
+        --quiet --allow-unsettled --config "$CONFIG" "${sets[@]}" --out "$run/import"
   done
   if [ ! -f "$OUT/silo_dem/dem_summary.json" ]; then
     echo "silo dem on $THREADS thread(s) ..." >&2
@@ -108,6 +108,19 @@ for b in bands:
         "%s %s" % (c[:3], " ".join("%8.1f" % v for v in vals[c])) for c in cols) + "  " + flag)
     lines.append("%d\t%.6g\t" % (b, z) + "\t".join("%.6g" % v for c in cols for v in vals[c]) + "\t" + flag)
 if counted:
-    print("\n%d of %d bands within the spread of the LIGGGHTS runs" % (inside, counted))
+    print("\n%d of %d bands within the range of the LIGGGHTS runs" % (inside, counted))
+if len(runs) == 3 and bands:
+    # Were silo a third realisation of the same scatter s per band, silo -
+    # mean(L1, L2) would scatter as sqrt(3/2) s and L1 - L2 as sqrt(2) s: the
+    # ratio of their rms over the bands is then about sqrt(3/4) = 0.87.
+    print("\nrms over the bands: silo - mean(LIGGGHTS) against LIGGGHTS 1 - 2 (a third realisation: ratio ~0.87)")
+    for c in cols:
+        d = [float(prof[0][b][c]) - 0.5 * (float(prof[1][b][c]) + float(prof[2][b][c])) for b in bands]
+        e = [float(prof[1][b][c]) - float(prof[2][b][c]) for b in bands]
+        rd = (sum(x * x for x in d) / len(d)) ** 0.5
+        re_ = (sum(x * x for x in e) / len(e)) ** 0.5
+        mean = sum(d) / len(d)
+        print("  %s: %8.2f Pa against %8.2f Pa, ratio %.2f; mean difference %+.2f Pa" % (
+            c, rd, re_, rd / re_ if re_ > 0 else float("nan"), mean))
 open(os.path.join(out, "roundtrip.tsv"), "w").write("\n".join(lines) + "\n")
 PY
