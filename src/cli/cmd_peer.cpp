@@ -106,7 +106,11 @@ int run_import(const CommonOptions& opts) {
     dem::add_sample(sums, bed.view(s, setup.walls, g), layout);
     log.split_grains = std::max(log.split_grains, bed.split_grains);
     log.lost_wall_contacts += bed.unplaced;
-    if (s.mesh_force_N) {
+    // The window's first dump is its run's set-up step, at which LIGGGHTS'
+    // mesh/surface/stress on 2 ranks gave 1.5 times the grains' wall force
+    // (20,000 and 3,000 grains; the grains' own data agree with the next
+    // step's): the check starts at the second.
+    if (s.mesh_force_N && &s != &snaps.front()) {
       Vec3 grains(0, 0, 0);
       for (const Vec3& f : s.wall_force) grains += f;
       log.mesh_mismatch = std::max(log.mesh_mismatch, (grains + *s.mesh_force_N).norm() / grains.norm());

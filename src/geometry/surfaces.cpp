@@ -59,7 +59,8 @@ void mark_nesting(Cdt& cdt) {
 
 }  // namespace
 
-std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole, double z) {
+std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole,
+                                    double z) {
   Cdt cdt;
   insert_loop(cdt, outline);
   if (!hole.empty()) insert_loop(cdt, hole);

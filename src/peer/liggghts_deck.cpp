@@ -280,30 +280,30 @@ std::vector<DeckFile> liggghts_deck(const io::Config& c, const dem::DemParams& p
 
   // stress/atom (pair part only: the import adds the walls' own) is
   // evaluated only on the steps a dump asks for it.
-  deck
-      << "\ncompute  rke all erotate/sphere\ncompute  tke all ke\ncompute  sa all stress/atom pair\n"
-      << "thermo_style custom step atoms c_tke c_rke cpu\nthermo_modify lost error norm no flush yes\n"
-      << "thermo       " << p.output_every << "\n\n"
-      << "# settle as silo dem does: from dem.settle_time, all grains in, E_kin below dem.settle_kinetic\n"
-      << "# N m g d (silo also asks for an unbalanced-force ratio below dem.settle_unbalanced; the\n"
-      << "# import measures the dumps' balance instead), or stop at dem.max_time\n"
-      << "variable tnow  equal step*dt\nvariable ekin  equal c_tke+c_rke\n"
-      << "variable kestop equal " << num(p.settle_kinetic * g * d) << "*mass(all)\n"
-      << "variable rest  equal (v_tnow>=" << num(p.settle_time_s) << ")*(atoms>=" << total
-      << ")*(v_ekin<v_kestop)\n"
-      << "variable limit equal v_tnow>=" << num(p.max_time_s - 0.5 * setup.dt_s) << "\n"
-      << "label    settle\nrun      " << p.output_every << "\n"
-      << "if \"${rest} > 0\" then \"print 'SILO settled at t = ${tnow} s'\" \"jump SELF measure\"\n"
-      << "if \"${limit} > 0\" then \"print 'SILO time_limit at t = ${tnow} s'\" \"jump SELF measure\"\n"
-      << "jump     SELF settle\n\n"
-      << "# the averaging window, dem.average_time: a dump every dem.sample_every steps\n"
-      << "label    measure\n"
-      << "# each mesh's force (mesh/surface/stress), for the import's check against the grains' wall forces\n"
-      << "fix      meshf all ave/time " << p.sample_every << " 1 " << p.sample_every << mesh_columns
-      << " file mesh_forces.txt\n"
-      << "dump     atoms all custom " << p.sample_every
-      << " dump.atoms.* id type x y z vx vy vz omegax omegay omegaz fx fy fz radius mass f_force_walls[1] "
-         "f_force_walls[2] f_force_walls[3] c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]\n";
+  deck << "\ncompute  rke all erotate/sphere\ncompute  tke all ke\ncompute  sa all stress/atom pair\n"
+       << "thermo_style custom step atoms c_tke c_rke cpu\nthermo_modify lost error norm no flush yes\n"
+       << "thermo       " << p.output_every << "\n\n"
+       << "# settle as silo dem does: from dem.settle_time, all grains in, E_kin below dem.settle_kinetic\n"
+       << "# N m g d (silo also asks for an unbalanced-force ratio below dem.settle_unbalanced; the\n"
+       << "# import measures the dumps' balance instead), or stop at dem.max_time\n"
+       << "variable tnow  equal step*dt\nvariable ekin  equal c_tke+c_rke\n"
+       << "variable kestop equal " << num(p.settle_kinetic * g * d) << "*mass(all)\n"
+       << "variable rest  equal (v_tnow>=" << num(p.settle_time_s) << ")*(atoms>=" << total
+       << ")*(v_ekin<v_kestop)\n"
+       << "variable limit equal v_tnow>=" << num(p.max_time_s - 0.5 * setup.dt_s) << "\n"
+       << "label    settle\nrun      " << p.output_every << "\n"
+       << "if \"${rest} > 0\" then \"print 'SILO settled at t = ${tnow} s'\" \"jump SELF measure\"\n"
+       << "if \"${limit} > 0\" then \"print 'SILO time_limit at t = ${tnow} s'\" \"jump SELF measure\"\n"
+       << "jump     SELF settle\n\n"
+       << "# the averaging window, dem.average_time: a dump every dem.sample_every steps\n"
+       << "label    measure\n"
+       << "# each mesh's force (mesh/surface/stress), for the import's check against the grains' wall\n"
+       << "# forces (from the window's second sample: see docs/liggghts.md)\n"
+       << "fix      meshf all ave/time " << p.sample_every << " 1 " << p.sample_every << mesh_columns
+       << " file mesh_forces.txt\n"
+       << "dump     atoms all custom " << p.sample_every
+       << " dump.atoms.* id type x y z vx vy vz omegax omegay omegaz fx fy fz radius mass f_force_walls[1] "
+          "f_force_walls[2] f_force_walls[3] c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]\n";
   // 17 digits: the import recomputes the walls' overlaps and moments from these numbers
   auto digits = [](int n) {
     std::string f;

@@ -232,12 +232,15 @@ TEST(LiggghtsImport, TheDumpOfTheExportedDeckBalancesAndSplitsWallForcesExactly)
   std::size_t split = 0;
   for (const peer::Snapshot& s : snaps) {
     ASSERT_EQ(s.grains.size(), 40u);
-    // The meshes' forces (mesh/surface/stress) are the grains' wall forces
-    // with the sign turned, to their 6 printed digits.
-    ASSERT_TRUE(s.mesh_force_N.has_value());
+    // The meshes' forces (mesh/surface/stress, from the window's second
+    // sample on) are the grains' wall forces with the sign turned, to their
+    // 6 printed digits.
+    ASSERT_EQ(s.mesh_force_N.has_value(), s.step == 87400u);
     Vec3 on_grains(0, 0, 0);
     for (const Vec3& f : s.wall_force) on_grains += f;
-    EXPECT_LT((on_grains + *s.mesh_force_N).norm(), 1e-5 * on_grains.norm());
+    if (s.mesh_force_N) {
+      EXPECT_LT((on_grains + *s.mesh_force_N).norm(), 1e-5 * on_grains.norm());
+    }
     const peer::ImportedBed bed = peer::import_bed(s, setup);
     EXPECT_EQ(bed.unplaced, 0u);
     split += bed.split_grains;

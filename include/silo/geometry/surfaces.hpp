@@ -30,7 +30,8 @@ SiloSurfaces silo_surfaces(const SiloGeometry& g, int outlet_segments = 48);
 
 // The plane polygon `outline` (counter-clockwise) less `hole` (none if
 // empty) at height z, as triangles facing up (constrained Delaunay).
-std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole, double z);
+std::vector<Triangle> plane_polygon(const std::vector<Vec2>& outline, const std::vector<Vec2>& hole,
+                                    double z);
 
 // The outlet's outline at the floor's level as a counter-clockwise polygon
 // (empty without an outlet): the hole silo_surfaces cuts.
