@@ -10,6 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli.hpp"
@@ -185,6 +188,78 @@ void check_calibration_file(const io::Config& c) {
   io::read_ca_setup(io::build_config(probe), "random");
 }
 
+// compare.dem_run = DIR: the reference from an earlier DEM's files
+// (silo dem's, or silo import liggghts' of a LIGGGHTS run: the same
+// dem_layers.csv and dem_summary.json) instead of a DEM run now. Its silo
+// must be this config's or a geometrically similar one (every length times
+// s), which it then stands for at scale s, as compare's own DEM does.
+struct DemRun {
+  std::filesystem::path dir;
+  std::string origin;
+  double scale = 1.0;
+  nlohmann::json summary;
+  std::string layers;
+};
+
+std::optional<DemRun> dem_run_of(const io::Config& c) {
+  if (!io::has_key(c.raw, "compare.dem_run")) return std::nullopt;
+  DemRun r;
+  r.dir = io::read_word(c.raw, "compare.dem_run", "");
+  r.origin = io::describe(c.raw, "compare.dem_run");
+  auto text = [&](const char* name) {
+    std::ifstream in(r.dir / name);
+    if (!in) throw InputError(r.origin + ": no " + name + " there (a directory of silo dem or silo import)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  r.layers = text("dem_layers.csv");
+  try {
+    r.summary = nlohmann::json::parse(text("dem_summary.json"));
+    const auto& g = r.summary.at("geometry");
+    const double area = g.at("area_m2").get<double>(), rh = g.at("hydraulic_radius_m").get<double>();
+    const auto& sec = c.silo.section;
+    r.scale = rh / sec.hydraulic_radius_m();
+    if (!(std::abs(area / (r.scale * r.scale * sec.area_m2()) - 1.0) < 1e-6) ||
+        !(std::abs(g.at("height_m").get<double>() / (r.scale * c.silo.height_m) - 1.0) < 1e-6))
+      throw InputError(
+          r.origin + ": its silo (A = " + io::format_double(area) + " m^2, A/U = " + io::format_double(rh) +
+          " m) is neither this config's (A = " + io::format_double(sec.area_m2()) +
+          " m^2, A/U = " + io::format_double(sec.hydraulic_radius_m()) + " m) nor similar to it");
+    (void)r.summary.at("packing").at("references").get<double>();
+    (void)r.summary.at("material").at("density_kg_m3").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(r.origin + ": dem_summary.json: " + e.what());
+  }
+  return r;
+}
+
+// The reference's entry from its files, as run_dem_model's from its run.
+Entry dem_run_model(const io::Config& c, const DemRun& r) {
+  const auto cols = io::csv_columns(r.layers, r.origin + " dem_layers.csv");
+  for (const char* need : {"layer", "z_m", "p_v_Pa", "p_h_Pa", "p_w_Pa"})
+    if (!cols.count(need)) throw InputError(r.origin + ": dem_layers.csv has no column " + need);
+  io::RunResult run;
+  const std::size_t n = cols.at("z_m").size();
+  for (std::size_t i = 0; i < n; ++i)
+    run.profile.rows.push_back({int(cols.at("layer")[i]), cols.at("z_m")[i], cols.at("p_v_Pa")[i],
+                                cols.at("p_h_Pa")[i], cols.at("p_w_Pa")[i]});
+  for (const auto& [name, v] : cols)
+    if (name != "layer" && name != "z_m" && name.rfind("p_", 0) != 0) run.profile.add_column(name, v);
+  const nlohmann::json& s = r.summary;
+  run.packing_fraction = s["packing"]["references"].get<double>();
+  run.grain_diameter_m = s["material"]["grain_diameter_m"].get<double>();
+  run.totals.wall_fraction = s["totals"].value("wall_fraction", std::nan(""));
+  run.seconds = 0.0;  // not run by this comparison
+  for (const auto& why : s.value("invalid_reasons", nlohmann::json::array()))
+    run.validity.reasons.push_back(r.origin + ": " + why.get<std::string>());
+  io::Config ran_on = scaled(c, r.scale, {});
+  ran_on.material.density_kg_m3 = s["material"]["density_kg_m3"].get<double>();
+  Entry e = entry("dem", std::move(run), ran_on, r.scale);
+  add_distribution_factors(e);
+  return e;
+}
+
 // The ensemble's band in the table: its lowest and highest p_h quantile.
 void carry_ensemble_band(Entry& ens) {
   std::vector<std::string> q;
@@ -330,15 +405,16 @@ void require_models_memory(const CommonOptions& opts, const io::Config& c, const
 // config and run as an ensemble at the CA's scale. Returns the summary's
 // "calibration": where the fragment came from.
 nlohmann::json add_calibrated_ca(const CommonOptions& opts, const io::Config& c, const Scales& sc,
-                                 const Budget& b, std::vector<Entry>& models) {
+                                 const Budget& b, std::vector<Entry>& models, const DemRun* dem_run) {
   std::filesystem::path fragment;
   nlohmann::json calibration = {{"source", "none: give compare.calibration, or let the DEM run"}};
   if (io::has_key(c.raw, "compare.calibration")) {
     fragment = io::read_word(c.raw, "compare.calibration", "");
     calibration = {{"source", io::describe(c.raw, "compare.calibration")}};
   } else if (!opts.no_dem) {
-    io::RawConfig raw = io::scale_lengths(c.raw, sc.dem);
-    raw.set("calibrate.dem_run", (opts.out_dir / "dem").string(), "silo compare");
+    io::RawConfig raw = io::scale_lengths(c.raw, dem_run ? dem_run->scale : sc.dem);
+    raw.set("calibrate.dem_run", dem_run ? dem_run->dir.string() : (opts.out_dir / "dem").string(),
+            "silo compare");
     const CommonOptions o = sub(opts, "calibrate");
     const io::Validity v = calibrate_files(o, io::build_config(raw));
     calibration = {{"source", "fitted to the DEM of this comparison"}, {"directory", o.out_dir.string()}};
@@ -399,6 +475,7 @@ Comparison compare(const io::Config& c, const std::vector<Entry>& models, io::Va
 void check_compare_keys(const io::Config& c) {
   read_budget(c);
   check_calibration_file(c);
+  dem_run_of(c);
 }
 
 int run_compare(const CommonOptions& opts) {
@@ -412,8 +489,11 @@ int run_compare(const CommonOptions& opts) {
   io::require_flat_floor(c, "silo compare (its CA and deposition model)");
   const Budget b = read_budget(c);
   check_calibration_file(c);
+  const std::optional<DemRun> dem_run = dem_run_of(c);
   const Scales sc = scales(c, b);
-  require_models_memory(opts, c, sc, b);
+  CommonOptions run_opts = opts;
+  run_opts.no_dem = opts.no_dem || dem_run.has_value();  // no DEM run now
+  require_models_memory(run_opts, c, sc, b);
   io::ensure_output_dir(opts.out_dir);
 
   std::vector<Entry> models = references(c);
@@ -422,8 +502,12 @@ int run_compare(const CommonOptions& opts) {
   carry_ensemble_band(ens);
   models.push_back(std::move(ens));
   models.push_back(run_deposit_model(opts, c, sc));
-  if (!opts.no_dem) models.push_back(run_dem_model(opts, c, sc));
-  const nlohmann::json calibration = add_calibrated_ca(opts, c, sc, b, models);
+  if (dem_run && !opts.no_dem)
+    models.push_back(dem_run_model(c, *dem_run));
+  else if (!opts.no_dem)
+    models.push_back(run_dem_model(opts, c, sc));
+  const nlohmann::json calibration =
+      add_calibrated_ca(opts, c, sc, b, models, dem_run && !opts.no_dem ? &*dem_run : nullptr);
 
   io::Validity validity;
   drop_shallow(models, validity);

@@ -70,6 +70,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"compare.ca_seconds",
        "the CA's time budget, all its models, in core-seconds: a larger silo runs geometrically similar (s, "
        "default 4)"},
+      {"compare.dem_run",
+       "directory of an earlier silo dem or silo import liggghts run of this silo (or a similar one): the "
+       "reference, run no DEM now"},
       {"compare.calibration",
        "a calibration.ini of silo calibrate for the calibrated CA (default: fit it to the DEM)"},
       {"compare.ensemble_runs", "runs of the comparison's ensemble (default 32)"},

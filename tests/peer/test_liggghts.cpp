@@ -360,6 +360,23 @@ TEST(LiggghtsCli, ExportThenImportOnTheCommittedDumps) {
   EXPECT_TRUE(std::filesystem::exists(out / "imp" / "dem_layers.csv"));
   EXPECT_TRUE(s["import"]["mesh_force_mismatch"].is_null());  // not given
 
+  // compare takes the imported run as its reference (compare.dem_run), and
+  // refuses one of another silo.
+  r = test::run_silo("compare --quiet --config " + cfg + " --set compare.dem_run=" + (out / "imp").string() +
+                         " --set compare.deposit_grains=500 --set compare.ensemble_runs=4 --out " +
+                         (out / "cmp").string(),
+                     "cmp");
+  // The 4 d silo's one band is too shallow to compare, and says so: the
+  // reference came from the imported run.
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("dem: 1 depths below its surface"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "cmp" / "dem"));  // no DEM run now
+  r = test::run_silo("compare --quiet --config " + cfg + " --set silo.side=0.03 --set compare.dem_run=" +
+                         (out / "imp").string() + " --out " + (out / "cmp2").string(),
+                     "cmp2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nor similar to it"), std::string::npos) << r.err;
+
   // mesh_forces.txt of another run: the walls' check fails, the result is not valid.
   std::string mesh = test::slurp_file(kData / "mesh_forces.txt");
   mesh.replace(mesh.find("-0.0512275"), 10, "-0.0612275");
