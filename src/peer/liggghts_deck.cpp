@@ -46,8 +46,8 @@ std::string pair_property(const char* name, double grain, double wall) {
 // one radius along the walls, between z_lo and z_hi. A convex section is the
 // intersection of its edges' half-planes moved in by r, exactly. A
 // non-convex one is the union of its triangles, each moved in by r along the
-// section's own edges only: near a reflex corner a centre may come closer
-// than r to the corner (docs/liggghts.md).
+// section's own edges, less a disc of radius r about each reflex vertex
+// (docs/liggghts.md).
 std::string rain_region(std::ostringstream& deck, const geometry::SiloSection& s, double r, double z_lo,
                         double z_hi) {
   auto block = [&](const std::string& id, Vec2 lo, Vec2 hi) {
@@ -99,7 +99,21 @@ std::string rain_region(std::ostringstream& deck, const geometry::SiloSection& s
     deck << "region   " << id << " intersect 4" << parts << " units box\n";
     pieces += " " + id;
   }
-  deck << "region   rain union " << tris.size() << pieces << " units box\n";
+  deck << "region   rain_pieces union " << tris.size() << pieces << " units box\n";
+  // Less a disc of radius r about each reflex vertex: a triangle that meets
+  // one only by its inner edges would otherwise let a centre come within r of it.
+  std::string holes;
+  int reflex = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec2 a = v[(k + v.size() - 1) % v.size()], b = v[k], c = v[(k + 1) % v.size()];
+    const Vec2 u = b - a, w = c - b;
+    if (u.x() * w.y() - u.y() * w.x() >= 0) continue;  // a convex turn of the counter-clockwise outline
+    const std::string id = "rain_r" + std::to_string(reflex++);
+    deck << "region   " << id << " cylinder z " << num(b.x()) << " " << num(b.y()) << " " << num(r) << " "
+         << num(z_lo) << " " << num(z_hi) << " side out units box\n";
+    holes += " " + id;
+  }
+  deck << "region   rain intersect " << reflex + 1 << " rain_pieces" << holes << " units box\n";
   return "rain";
 }
 
@@ -287,8 +301,11 @@ std::vector<DeckFile> liggghts_deck(const io::Config& c, const dem::DemParams& p
        << "# N m g d (silo also asks for an unbalanced-force ratio below dem.settle_unbalanced; the\n"
        << "# import measures the dumps' balance instead), or stop at dem.max_time\n"
        << "variable tnow  equal step*dt\nvariable ekin  equal c_tke+c_rke\n"
-       << "variable kestop equal " << num(p.settle_kinetic * g * d) << "*mass(all)\n"
-       << "variable rest  equal (v_tnow>=" << num(p.settle_time_s) << ")*(atoms>=" << total
+       << "variable kestop equal " << num(p.settle_kinetic * g * d)
+       << "*mass(all)\n"
+       // all in: the inserter's own count (a grain lost through a wall must not keep the run going)
+       << "variable rest  equal (v_tnow>=" << num(p.settle_time_s) << ")*("
+       << (p.insert == "lattice" ? std::string("atoms") : std::string("f_ins[1]")) << ">=" << total
        << ")*(v_ekin<v_kestop)\n"
        << "variable limit equal v_tnow>=" << num(p.max_time_s - 0.5 * setup.dt_s) << "\n"
        << "label    settle\nrun      " << p.output_every << "\n"

@@ -157,9 +157,13 @@ TEST(LiggghtsDeck, RainIsSilosBatchesIntoTheSectionLessARadius) {
   l["silo.shape"] = "polygon";
   l["silo.vertices"] = "0 0, 0.06 0, 0.06 0.03, 0.03 0.03, 0.03 0.06, 0 0.06";
   const Deck dl = deck_of(l);
-  EXPECT_NE(dl.files.at("in.silo").find("region   rain union 4 rain_t0 rain_t1 rain_t2 rain_t3 units box"),
-            std::string::npos)
+  EXPECT_NE(
+      dl.files.at("in.silo").find("region   rain_pieces union 4 rain_t0 rain_t1 rain_t2 rain_t3 units box"),
+      std::string::npos)
       << dl.files.at("in.silo");
+  // less the disc of radius r about its one reflex vertex, (0.03, 0.03)
+  EXPECT_TRUE(has_line(dl.files.at("in.silo"), "region   rain intersect 2 rain_pieces rain_r0 units box"));
+  EXPECT_NE(dl.files.at("in.silo").find("region   rain_r0 cylinder z 0.03 0.03 0.003 "), std::string::npos);
 }
 
 TEST(LiggghtsDeck, HopperOutletAndHertzGetTheirMeshesAndWords) {
