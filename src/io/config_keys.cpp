@@ -120,7 +120,7 @@ const std::vector<KeyInfo>& known_keys() {
       {"dem.lattice_spacing", "lattice spacing in grain diameters (default 1.08)"},
       {"dem.initial_speed", "amplitude of the pseudo-random initial velocity components (m/s, default 0.1)"},
       {"dem.dt", "time step (s, default t_contact/dem.steps_per_contact; refused above t_contact/15)"},
-      {"dem.steps_per_contact", "without dem.dt: steps per contact time (default 50, at least 15)"},
+      {"dem.steps_per_contact", "without dem.dt: steps per contact time (default 25, at least 15)"},
       {"dem.skin", "Verlet-list skin (m, default d/2)"},
       {"dem.settle_time", "the stop test starts after this time (s, default 0.2)"},
       {"dem.max_time", "time limit of filling + settling (s, default 2)"},

@@ -111,20 +111,21 @@ TEST(Engine, EnergyLedgerIsSecondOrderInDt) {
   // The total dissipation from the trapezoid work of the forces: the ledger
   // closes to second order (halving dt divides its error by ~4; 3..5 allows
   // the contacts' onsets falling at other phases of a step) and within 1 % of
-  // the inserted energy at the default t_c/50. The per-channel split (each
+  // the inserted energy at the default step. The per-channel split (each
   // contact's dashpot and sliding at the mid-step velocity) is first order:
   // halving dt about halves its error.
-  const auto [b50, c50] = ledger_errors(50);
-  const auto [b100, c100] = ledger_errors(100);
-  EXPECT_LT(b50, 0.01);
-  EXPECT_GT(b50 / b100, 3.0);
-  EXPECT_LT(b50 / b100, 5.0);
-  EXPECT_GT(c50 / c100, 1.5);
-  EXPECT_LT(c50 / c100, 2.6);
-  RecordProperty("balance_50", std::to_string(b50));
-  RecordProperty("channels_50", std::to_string(c50));
-  std::printf("ledger error max |balance| %.3g (t_c/50) %.3g (t_c/100); channels %.3g %.3g\n", b50, b100, c50,
-              c100);
+  const double spc = kDefaultStepsPerContact;
+  const auto [b1, c1] = ledger_errors(spc);
+  const auto [b2, c2] = ledger_errors(2 * spc);
+  EXPECT_LT(b1, 0.01);
+  EXPECT_GT(b1 / b2, 3.0);
+  EXPECT_LT(b1 / b2, 5.0);
+  EXPECT_GT(c1 / c2, 1.5);
+  EXPECT_LT(c1 / c2, 2.6);
+  RecordProperty("balance_default", std::to_string(b1));
+  RecordProperty("channels_default", std::to_string(c1));
+  std::printf("ledger error max |balance| %.3g (t_c/%g) %.3g (t_c/%g); channels %.3g %.3g\n", b1, spc, b2,
+              2 * spc, c1, c2);
 }
 
 TEST(Walls, FaceEdgeAndCornerContacts) {
@@ -378,7 +379,8 @@ TEST(Params, TimeStepAboveTheSafeFractionIsRefused) {
     EXPECT_STREQ(e.what(), "dem.dt = 0.0002 s exceeds t_contact/15 = 1.72e-05 s (t_contact = 0.000258 s)");
   }
   p.dt_s.reset();
-  EXPECT_DOUBLE_EQ(resolve_time_step(p, 2.5e-4), 5e-6);
+  EXPECT_DOUBLE_EQ(resolve_time_step(p, 2.5e-4), 2.5e-4 / kDefaultStepsPerContact);
+  EXPECT_DOUBLE_EQ(resolve_time_step(p, 2.5e-4), 1e-5);  // t_c / 25
 }
 
 }  // namespace

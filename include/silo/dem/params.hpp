@@ -13,11 +13,13 @@
 
 namespace silo::dem {
 
-// Default time step: t_contact / 50 (LIGGGHTS' Goda & Ebert deck runs at
-// t_contact / 26). A step above t_contact / 15 is refused: at fewer steps per
-// collision the restitution and the overlaps are no longer resolved
-// (docs/dem.md, "Time step", measures t_c/50 to t_c/15).
-inline constexpr double kDefaultStepsPerContact = 50.0;
+// Default time step: t_contact / 25 (LIGGGHTS' Goda & Ebert deck runs at
+// t_contact / 26). On the 20,000-grain Goda & Ebert fill, p_h at t_c/25
+// differs from t_c/50 by what two realisations at one step differ by, and
+// the packing not at all (docs/dem.md, "Time step", t_c/50 to t_c/15). A
+// step above t_contact / 15 is refused: at fewer steps per collision the
+// restitution and the overlaps are no longer resolved.
+inline constexpr double kDefaultStepsPerContact = 25.0;
 inline constexpr double kMinStepsPerContact = 15.0;
 
 struct DemParams {
