@@ -116,12 +116,15 @@ int run_import(const CommonOptions& opts) {
       log.mesh_mismatch = std::max(log.mesh_mismatch, (grains + *s.mesh_force_N).norm() / grains.norm());
     }
   }
+  // E_kin at the window's first dump: the state the deck's stop test passed,
+  // as silo dem's summary reports its own at the stop.
+  const dem::Particles& first = snaps.front().grains;
   const dem::Particles& last = snaps.back().grains;
   double kinetic = 0.0, mgd = 0.0;
-  for (std::size_t i = 0; i < last.size(); ++i) {
-    kinetic += 0.5 * last.mass[i] * last.vel[i].squaredNorm() +
-               0.5 / last.inv_inertia[i] * last.omega[i].squaredNorm();
-    mgd += last.mass[i] * g * d;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    kinetic += 0.5 * first.mass[i] * first.vel[i].squaredNorm() +
+               0.5 / first.inv_inertia[i] * first.omega[i].squaredNorm();
+    mgd += first.mass[i] * g * d;
   }
   log.kinetic_ratio = mgd > 0 ? kinetic / mgd : 0.0;
   log.first_step = snaps.front().step;

@@ -19,11 +19,11 @@ io::Validity import_validity(const dem::DemParams& p, std::size_t grains, const 
   io::Validity v;
   char buf[320];
   if (log.kinetic_ratio >= p.settle_kinetic) {
-    std::snprintf(
-        buf, sizeof buf,
-        "the last dump's E_kin/(N m g d) = %.3g is not below dem.settle_kinetic = %g: the bed had not "
-        "settled",
-        log.kinetic_ratio, p.settle_kinetic);
+    std::snprintf(buf, sizeof buf,
+                  "the window's first dump has E_kin/(N m g d) = %.3g, not below dem.settle_kinetic = %g: "
+                  "the bed had not "
+                  "settled",
+                  log.kinetic_ratio, p.settle_kinetic);
     v.reasons.push_back(buf);
   }
   if (grains < p.grains) {

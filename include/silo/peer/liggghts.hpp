@@ -83,7 +83,7 @@ struct ImportLog {
   // |sum of the grains' wall forces + the meshes' forces| / |the grains'|,
   // the largest over the snapshots with a mesh force; -1 without any.
   double mesh_mismatch = -1.0;
-  double kinetic_ratio = 0.0;  // E_kin / (N m g d) of the last snapshot
+  double kinetic_ratio = 0.0;  // E_kin / (N m g d) of the first snapshot (the stop)
   double seconds = 0.0;
 };
 
