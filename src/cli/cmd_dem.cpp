@@ -143,14 +143,6 @@ struct Observed {
   std::string phase;  // of the last progress line: a new phase always gets one
 };
 
-dem::SiloEngine build_engine(const io::Config& c, const dem::DemParams& p) {
-  try {
-    return dem::make_silo_engine(c.silo, c.material.grain_diameter_m, c.material.density_kg_m3, p);
-  } catch (const InputError& e) {
-    throw io::with_origin(c.raw, e);
-  }
-}
-
 // The fill's start: from the checkpoint --resume names, else from scratch
 // (the inserter's first state, no old checkpoints left in --out).
 dem::FillState start(const CommonOptions& opts, const std::string& fingerprint, const dem::DemParams& p,
@@ -274,17 +266,27 @@ std::vector<std::string> written(const dem::DemParams& p, const Observed& obs, b
 
 }  // namespace
 
+dem::DemParams dem_params(const CommonOptions& opts, const io::Config& c) {
+  dem::DemParams p = io::read_dem_params(c);
+  p.seed = opts.seed.value_or(1);
+  return p;
+}
+
+dem::SiloEngine dem_engine(const io::Config& c, const dem::DemParams& p) {
+  try {
+    return dem::make_silo_engine(c.silo, c.material.grain_diameter_m, c.material.density_kg_m3, p);
+  } catch (const InputError& e) {
+    throw io::with_origin(c.raw, e);
+  }
+}
+
 io::RunResult run_dem_files(const CommonOptions& opts, const io::Config& c) {
   const auto t0 = Clock::now();
-  const dem::DemParams p = [&] {
-    dem::DemParams q = io::read_dem_params(c);
-    q.seed = opts.seed.value_or(1);
-    return q;
-  }();
+  const dem::DemParams p = dem_params(opts, c);
   require_memory(opts, io::dem_footprint(c, p));
   io::ensure_output_dir(opts.out_dir);
   if (opts.threads) omp_set_num_threads(*opts.threads);
-  dem::SiloEngine built = build_engine(c, p);
+  dem::SiloEngine built = dem_engine(c, p);
   dem::Engine& engine = built.engine;
   const std::string fingerprint = io::config_fingerprint(c.raw, opts.seed.value_or(1), kResumeFree);
   Observed obs(engine);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "model_run.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
 #include "silo/io/dem_config.hpp"
@@ -24,20 +25,6 @@ void require_peer(const CommonOptions& opts) {
                      (opts.positional.empty() ? std::string() : opts.positional.front()) + "')");
 }
 
-dem::SiloEngine peer_engine(const io::Config& c, const dem::DemParams& p) {
-  try {
-    return dem::make_silo_engine(c.silo, c.material.grain_diameter_m, c.material.density_kg_m3, p);
-  } catch (const InputError& e) {
-    throw io::with_origin(c.raw, e);
-  }
-}
-
-dem::DemParams peer_params(const CommonOptions& opts, const io::Config& c) {
-  dem::DemParams p = io::read_dem_params(c);
-  p.seed = opts.seed.value_or(1);
-  return p;
-}
-
 }  // namespace
 
 int run_export(const CommonOptions& opts) {
@@ -45,9 +32,9 @@ int run_export(const CommonOptions& opts) {
   if (opts.positional.size() > 1)
     throw InputError("silo export liggghts: unexpected argument '" + opts.positional[1] + "'");
   const io::Config c = load_config(opts);
-  const dem::DemParams p = peer_params(opts, c);
+  const dem::DemParams p = dem_params(opts, c);
   require_memory(opts, io::dem_footprint(c, p));
-  const dem::SiloEngine built = peer_engine(c, p);
+  const dem::SiloEngine built = dem_engine(c, p);
   std::vector<peer::DeckFile> files;
   try {
     files = peer::liggghts_deck(c, p, built);
@@ -78,8 +65,8 @@ int run_import(const CommonOptions& opts) {
     throw InputError(
         "silo import liggghts: name the dump files (dump.atoms.*, and mesh_forces.txt for the walls' check)");
   const io::Config c = load_config(opts);
-  const dem::DemParams p = peer_params(opts, c);
-  const dem::SiloEngine built = peer_engine(c, p);
+  const dem::DemParams p = dem_params(opts, c);
+  const dem::SiloEngine built = dem_engine(c, p);
   std::vector<std::pair<std::string, std::string>> texts;
   for (std::size_t k = 1; k < opts.positional.size(); ++k) {
     const std::string& name = opts.positional[k];
