@@ -10,9 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "cli.hpp"
@@ -20,6 +18,7 @@
 #include "report.hpp"
 #include "silo/calibrate/calibration.hpp"
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/ca_config.hpp"
 #include "silo/io/comparison.hpp"
 #include "silo/io/output.hpp"
@@ -207,11 +206,8 @@ std::optional<DemRun> dem_run_of(const io::Config& c) {
   r.dir = io::read_word(c.raw, "compare.dem_run", "");
   r.origin = io::describe(c.raw, "compare.dem_run");
   auto text = [&](const char* name) {
-    std::ifstream in(r.dir / name);
-    if (!in) throw InputError(r.origin + ": no " + name + " there (a directory of silo dem or silo import)");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return read_whole_file(r.dir / name,
+                           r.origin + ": no " + name + " there (a directory of silo dem or silo import)");
   };
   r.layers = text("dem_layers.csv");
   try {

@@ -4,13 +4,12 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "cli.hpp"
 #include "model_run.hpp"
 #include "report.hpp"
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/dem_config.hpp"
 #include "silo/io/output.hpp"
 #include "silo/peer/liggghts.hpp"
@@ -70,11 +69,7 @@ int run_import(const CommonOptions& opts) {
   std::vector<std::pair<std::string, std::string>> texts;
   for (std::size_t k = 1; k < opts.positional.size(); ++k) {
     const std::string& name = opts.positional[k];
-    std::ifstream in(name, std::ios::binary);
-    if (!in) throw InputError("silo import liggghts: cannot open the dump " + name);
-    std::ostringstream s;
-    s << in.rdbuf();
-    texts.emplace_back(name, s.str());
+    texts.emplace_back(name, read_whole_file(name, "silo import liggghts: cannot open the dump " + name));
   }
   const std::vector<peer::Snapshot> snaps = peer::read_dumps(texts);
   if (snaps.empty()) throw InputError("silo import liggghts: the files hold no dumped step");

@@ -74,11 +74,7 @@ void refuse_unused_options(const Command& cmd, const po::variables_map& vm) {
 
 void merge_config_file(io::RawConfig& raw, const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError("--config " + file + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  merge_config_text(raw, buffer.str(), file);
+  merge_config_text(raw, read_whole_file(path, "--config " + file + ": cannot open the file"), file);
 }
 
 void merge_config_text(io::RawConfig& raw, const std::string& text, const std::string& file) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "silo/common/bytes.hpp"
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/output.hpp"
 
 namespace silo::io {
@@ -90,11 +90,8 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const s
 }
 
 CheckpointFile read_checkpoint(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--resume " + path.string() + ": cannot open the checkpoint");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string bytes = buf.str();
+  const std::string bytes =
+      read_whole_file(path, "--resume " + path.string() + ": cannot open the checkpoint");
   CheckpointFile ck;
   try {
     ByteReader r(bytes);

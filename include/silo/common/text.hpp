@@ -2,10 +2,13 @@
 // Text helpers every module's messages and parsers share, so that a value
 // reads the same in every error message.
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
 
+#include "silo/common/error.hpp"
 #include "silo/common/vec.hpp"
 
 namespace silo {
@@ -32,6 +35,16 @@ inline std::string trim(std::string_view s) {
   if (b == std::string_view::npos) return "";
   const auto e = s.find_last_not_of(blanks);
   return std::string(s.substr(b, e - b + 1));
+}
+
+// The whole of a file's bytes, or InputError(`unreadable`): every input a
+// command reads whole (a config, a checkpoint, a run's CSV, a dump).
+inline std::string read_whole_file(const std::filesystem::path& path, const std::string& unreadable) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(unreadable);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 }  // namespace silo
