@@ -112,9 +112,12 @@ void Sweep::sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
   const double* cur = cur_.data();
   if constexpr (R::interior == Interior::random_blocks) sweep_boundary_blocks(k, ph, sums);
   // The wall friction mobilised at this layer's depth (CaParams::
-  // wall_mobilisation_m): the smooth-wall contacts' limits scaled.
-  const double mobilised =
+  // wall_mobilisation_m, _surface): the smooth-wall contacts' limits scaled,
+  // their range mirrored where it is negative (the wall pulls the grain down).
+  const double s0 = par_.wall_mobilisation_surface;
+  const double ramp =
       par_.wall_mobilisation_m > 0.0 ? std::min(1.0, (k + 0.5) * lat_.h() / par_.wall_mobilisation_m) : 1.0;
+  const double mobilised = s0 == 0.0 ? ramp : s0 + (1.0 - s0) * ramp;
   ContactSet scaled;
   for (const std::int32_t index : own_split_boundary_[p]) {
     const BoundarySite& b = ph.boundary[index];
@@ -126,9 +129,10 @@ void Sweep::sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
       scaled = b.contacts;
       for (int j = 0; j < scaled.count; ++j)
         if (scaled.is_smooth_wall(j)) {
-          scaled.mu[j] *= mobilised;
-          scaled.tau_lo[j] *= mobilised;
-          scaled.tau_hi[j] *= mobilised;
+          const double lo = mobilised * scaled.tau_lo[j], hi = mobilised * scaled.tau_hi[j];
+          scaled.mu[j] *= std::abs(mobilised);
+          scaled.tau_lo[j] = std::min(lo, hi);
+          scaled.tau_hi[j] = std::max(lo, hi);
         }
       contacts = &scaled;
     }

@@ -263,7 +263,8 @@ SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c) {
   ContactSet two_sided = c;
   bool widened = false;
   for (int j = 0; j < c.count; ++j)
-    if (c.is_smooth_wall(j) && c.tau_hi[j] < c.mu[j]) {
+    if (c.is_smooth_wall(j) && (c.tau_hi[j] < c.mu[j] || c.tau_lo[j] > -c.mu[j])) {
+      two_sided.tau_lo[j] = -c.mu[j];
       two_sided.tau_hi[j] = c.mu[j];
       widened = true;
     }

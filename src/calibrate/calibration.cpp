@@ -15,26 +15,29 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& v, d
   if (z.empty() || z_at < z.front() || z_at > z.back()) return std::nan("");
   const auto it = std::lower_bound(z.begin(), z.end(), z_at);
   const std::size_t j = static_cast<std::size_t>(it - z.begin());
-  if (j == 0) return v[0];
+  // At a sample itself its value, exactly (v[j-1] + 1 (v[j] - v[j-1]) need not be).
+  if (j == 0 || z[j] == z_at) return v[j];
   const double t = (z_at - z[j - 1]) / (z[j] - z[j - 1]);
   return v[j - 1] + t * (v[j] - v[j - 1]);
 }
 
-// The four knobs as a point, each axis with its box, its grid and its
+// The five knobs as a point, each axis with its box, its grid and its
 // compass step per degree of the angles' step.
-constexpr int kKnobs = 4;
+constexpr int kKnobs = 5;
 using Point = std::array<double, kKnobs>;
 
 Point point_of(const Knobs& k) {
-  return {k.friction_angle_deg, k.wall_friction_angle_deg, k.lateral_ratio, k.wall_mobilisation_R};
+  return {k.friction_angle_deg, k.wall_friction_angle_deg, k.lateral_ratio, k.wall_mobilisation_R,
+          k.wall_mobilisation_surface};
 }
-Knobs knobs_of(const Point& x) { return Knobs{x[0], x[1], x[2], x[3]}; }
+Knobs knobs_of(const Point& x) { return Knobs{x[0], x[1], x[2], x[3], x[4]}; }
 
 struct Axis {
   double lo, hi;
   int grid;          // grid points over [lo, hi]
   double per_deg;    // compass step per degree
   bool edge_at_low;  // an optimum at lo is an edge of the search (not a physical bound)
+  bool edge_at_high = true;
 };
 
 std::array<Axis, kKnobs> axes_of(const Bounds& b) {
@@ -45,7 +48,9 @@ std::array<Axis, kKnobs> axes_of(const Bounds& b) {
       Axis{b.wall_lo_deg, b.wall_hi_deg, grid(b.wall_lo_deg, b.wall_hi_deg, 7), 1.0, true},
       Axis{b.lateral_lo, b.lateral_hi, grid(b.lateral_lo, b.lateral_hi, 3), 1.0 / 50.0, false},
       Axis{b.mobilisation_lo_R, b.mobilisation_hi_R, grid(b.mobilisation_lo_R, b.mobilisation_hi_R, 3),
-           1.0 / 5.0, false}};
+           1.0 / 5.0, false},
+      // -1 (fully reversed) and 1 (fully mobilised) are physical bounds.
+      Axis{b.surface_lo, b.surface_hi, grid(b.surface_lo, b.surface_hi, 3), 1.0 / 20.0, false, false}};
 }
 
 bool inside(const Point& x, const std::array<Axis, kKnobs>& ax) {
@@ -58,7 +63,8 @@ bool on_edge(const Point& x, const std::array<Axis, kKnobs>& ax, double tol_deg)
   for (int i = 0; i < kKnobs; ++i) {
     if (ax[i].grid == 1) continue;  // pinned
     const double tol = tol_deg * ax[i].per_deg;
-    if (ax[i].hi - x[i] < tol || (ax[i].edge_at_low && x[i] - ax[i].lo < tol)) return true;
+    if ((ax[i].edge_at_high && ax[i].hi - x[i] < tol) || (ax[i].edge_at_low && x[i] - ax[i].lo < tol))
+      return true;
   }
   return false;
 }
@@ -103,6 +109,8 @@ WallProfile run_model(const CaModel& model, const Knobs& knobs) {
   p.rule = ca::parse_rule("random");
   p.lateral_ratio = knobs.lateral_ratio;
   p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
+  // Without a mobilisation depth the surface's fraction means nothing.
+  p.wall_mobilisation_surface = knobs.wall_mobilisation_R > 0.0 ? knobs.wall_mobilisation_surface : 0.0;
   ca::EnsembleOptions eo;
   eo.runs = model.runs;
   eo.seed0 = model.seed0;
@@ -125,7 +133,7 @@ Calibration calibrate(const CaModel& model, const WallProfile& target, const Bou
 }
 
 // The misfit surface is smooth but, from a finite ensemble, slightly rough:
-// a grid finds the basin, the compass search (the four axis steps, halved
+// a grid finds the basin, the compass search (the five axis steps, halved
 // when none improves) settles in it without derivatives.
 Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const Bounds& b,
                       double resolution_deg) {
@@ -146,7 +154,9 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
     Point x;
     for (int a = 0; a < kKnobs; ++a)
       x[a] = ax[a].grid == 1 ? ax[a].lo : ax[a].lo + (ax[a].hi - ax[a].lo) * i[a] / (ax[a].grid - 1);
-    if (inside(x, ax)) eval(x);
+    // Without a mobilisation depth every surface fraction is the same model.
+    const bool repeat = x[3] == 0.0 && i[4] > 0;
+    if (inside(x, ax) && !repeat) eval(x);
     more = false;
     for (int a = kKnobs - 1; a >= 0 && !more; --a) {
       if (++i[a] < ax[a].grid)
@@ -194,6 +204,8 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
     }
   }
   c.step_deg = step * 2.0;
+  // Without a mobilisation depth the surface fraction is not used: report 0.
+  if (!(c.knobs.wall_mobilisation_R > 0.0)) c.knobs.wall_mobilisation_surface = 0.0;
   c.at_bound = on_edge(point_of(c.knobs), ax, 2.0 * c.step_deg);
   return c;
 }

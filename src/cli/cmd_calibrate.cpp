@@ -6,14 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "cli.hpp"
 #include "model_run.hpp"
 #include "report.hpp"
 #include "silo/calibrate/calibration.hpp"
 #include "silo/common/error.hpp"
+#include "silo/common/text.hpp"
 #include "silo/io/ca_config.hpp"
 #include "silo/io/output.hpp"
 
@@ -31,11 +30,7 @@ struct Reference {
 };
 
 std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in) throw InputError("calibrate.dem_run: cannot read " + p.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_whole_file(p, "calibrate.dem_run: cannot read " + p.string());
 }
 
 // The DEM profile's columns (dem_layers.csv's), all that the calibration reads.
@@ -156,9 +151,10 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
   s += buf;
   std::snprintf(buf, sizeof buf,
                 "[ca]\nrule = random\nwall = smooth\nfriction_angle = %.4f\nwall_friction_angle = %.4f\n"
-                "lateral_ratio = %.4f\nwall_mobilisation = %.4f\npacking_fraction = %.6g\n",
+                "lateral_ratio = %.4f\nwall_mobilisation = %.4f\nwall_mobilisation_surface = %.4f\n"
+                "packing_fraction = %.6g\n",
                 fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
-                fit.knobs.wall_mobilisation_R, ref.packing);
+                fit.knobs.wall_mobilisation_R, fit.knobs.wall_mobilisation_surface, ref.packing);
   return s + buf;
 }
 
@@ -216,6 +212,7 @@ void add_fit(nlohmann::json& s, const calibrate::Calibration& fit, const Referen
                 {"wall_friction_angle_deg", fit.knobs.wall_friction_angle_deg},
                 {"lateral_ratio", fit.knobs.lateral_ratio},
                 {"wall_mobilisation_R", fit.knobs.wall_mobilisation_R},
+                {"wall_mobilisation_surface", fit.knobs.wall_mobilisation_surface},
                 {"packing_fraction", ref.packing},
                 {"resolution_deg", fit.step_deg}};
   s["misfit"] = {
@@ -226,11 +223,11 @@ void add_fit(nlohmann::json& s, const calibrate::Calibration& fit, const Referen
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& e : fit.trace)
     trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.knobs.lateral_ratio,
-                     e.knobs.wall_mobilisation_R, e.misfit.combined});
-  s["trace"] = {
-      {"columns",
-       {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "wall_mobilisation_R", "misfit"}},
-      {"rows", trace}};
+                     e.knobs.wall_mobilisation_R, e.knobs.wall_mobilisation_surface, e.misfit.combined});
+  s["trace"] = {{"columns",
+                 {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "wall_mobilisation_R",
+                  "wall_mobilisation_surface", "misfit"}},
+                {"rows", trace}};
   s["ca"] = {{"rule", "random"},
              {"wall", "smooth"},
              {"runs", model.runs},
@@ -245,9 +242,9 @@ void print_calibration(const CommonOptions& opts, const calibrate::Calibration& 
   if (valid)
     std::printf(
         "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f, "
-        "wall_mobilisation %.2f A/U, packing %.4f\n",
+        "wall_mobilisation %.2f A/U from %.3f at the surface, packing %.4f\n",
         fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
-        fit.knobs.wall_mobilisation_R, ref.packing);
+        fit.knobs.wall_mobilisation_R, fit.knobs.wall_mobilisation_surface, ref.packing);
   std::printf(
       "misfit against the DEM (p_h / p_w): calibrated CA %.3f / %.3f, Janssen %.3f / %.3f, EN 1991-4 "
       "%.3f / %.3f\n",

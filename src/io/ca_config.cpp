@@ -90,6 +90,13 @@ CaSetup read_ca_setup(const Config& c, const char* default_rule) {
     throw InputError(describe(raw, "ca.wall_mobilisation") +
                      ": only for ca.wall = smooth (a wall of grains takes the grains' friction)");
   s.params.wall_mobilisation_m = mobilisation_R * c.silo.section.hydraulic_radius_m();
+  s.params.wall_mobilisation_surface = read_double(raw, "ca.wall_mobilisation_surface", 0.0);
+  if (!(s.params.wall_mobilisation_surface >= -1.0 && s.params.wall_mobilisation_surface <= 1.0))
+    throw InputError(describe(raw, "ca.wall_mobilisation_surface") +
+                     ": must be in [-1, 1] (the fraction of tan(phi_w) mobilised at the surface)");
+  if (s.params.wall_mobilisation_surface != 0.0 && !(mobilisation_R > 0.0))
+    throw InputError(describe(raw, "ca.wall_mobilisation_surface") +
+                     ": needs ca.wall_mobilisation > 0 (the depth over which it grows to the full limit)");
   const double h = c.material.grain_diameter_m * std::sqrt(2.0 / 3.0);
   const double fill_layers = std::floor(c.silo.height_m / h * (1 + 1e-12));
   if (fill_layers > 1e8) throw InputError(describe(raw, "silo.height") + ": more than 1e8 grain layers");

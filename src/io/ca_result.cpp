@@ -47,6 +47,7 @@ nlohmann::json common_summary(const char* command, const CaInputs& in, const Ref
              {"lattice_mu_w", st.lattice.mu_w},
              {"lateral_ratio", st.params.lateral_ratio},
              {"wall_mobilisation_m", st.params.wall_mobilisation_m},
+             {"wall_mobilisation_surface", st.params.wall_mobilisation_surface},
              {"layers", st.params.layers},
              {"layer_spacing_m", lat.h()},
              {"sites_per_layer", {lat.material_sites(0), lat.material_sites(1), lat.material_sites(2)}},

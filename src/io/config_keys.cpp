@@ -63,6 +63,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"ca.wall_mobilisation",
        "smooth wall: the depth, in A/U, over which its friction limit grows from 0 to tan(phi_w) (default 0: "
        "full)"},
+      {"ca.wall_mobilisation_surface",
+       "smooth wall: the fraction of tan(phi_w) mobilised at the surface, -1..1 (< 0: the wall holds the top "
+       "down; default 0)"},
       {"ca.random_tries", "draws of the random rule before it shrinks toward a feasible split (default 16)"},
       {"compare.dem_grains",
        "grains of the DEM's silo: a larger silo runs geometrically similar (default 20000)"},

@@ -134,6 +134,43 @@ TEST(BedStress, WallFrictionGrowsWithDepthWithinItsLimit) {
   EXPECT_LT(ramp.wall_vertical_N, full.wall_vertical_N);
 }
 
+// A reversed surface fraction s < 0 (CaParams::wall_mobilisation_surface):
+// the mobilised fraction f(z) = s + (1 - s) min(1, z / z_m) runs from s at
+// the surface to 1 at z_m; where f < 0 the wall holds the grains down, so
+// each such layer's wall friction points down (wall_vertical_N <= 0) within
+// |f| mu_w of its normal force, the balance still closes to round-off, and
+// the floor carries more than the plain ramp's (s = 0) floor does.
+TEST(BedStress, AReversedSurfaceFractionHoldsTheTopDownWithinItsLimit) {
+  const auto square = geometry::make_square(0.2);
+  const Lattice lat(square, bed(WallMode::smooth, false));
+  const double z_m = 0.15, s = -0.6;
+  CaRunOptions ro;
+  ro.seed = 4;
+  const CaResult ramp = run_ca(lat, params(parse_rule("random"), 200, 0.0, z_m), ro);
+  CaParams p = params(parse_rule("random"), 200, 0.0, z_m);
+  p.wall_mobilisation_surface = s;
+  const CaResult rev = run_ca(lat, p, ro);
+  EXPECT_LT(std::abs(rev.balance_residual()), 1e-12);
+  EXPECT_EQ(rev.counters.unphysical_layers, 0);
+  int reversed_layers = 0;
+  for (std::size_t k = 0; k < rev.layers.size(); ++k) {
+    const auto& l = rev.layers[k];
+    const double f = s + (1.0 - s) * std::min(1.0, (double(k) + 0.5) * lat.h() / z_m);
+    const double tol = 1e-9 * l.wall_normal_N + 1e-12;
+    if (f < 0.0) {
+      ++reversed_layers;
+      EXPECT_LE(l.wall_vertical_N, tol) << k;
+      EXPECT_GE(l.wall_vertical_N, -mu_w * -f * l.wall_normal_N - tol) << k;
+    } else {
+      EXPECT_GE(l.wall_vertical_N, -tol) << k;
+      EXPECT_LE(l.wall_vertical_N, mu_w * f * l.wall_normal_N + tol) << k;
+    }
+  }
+  EXPECT_GT(reversed_layers, 5);
+  EXPECT_LT(rev.wall_vertical_N, ramp.wall_vertical_N);
+  EXPECT_GT(rev.floor_N, ramp.floor_N);
+}
+
 // A layer whose vertical load leaves [0, 2 x the weight above] is no
 // result (steep contacts can feed a self-stressed state; measured at 65 deg
 // before such friction was refused: p_v ~ -30 p_h). The automaton counts

@@ -51,17 +51,17 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
 }
 
 // Targets made with known knobs (the ensemble of the same seeds, so the
-// misfit at those knobs is exactly zero). The four knobs are not all told
+// misfit at those knobs is exactly zero). The five knobs are not all told
 // apart by p_h(z) and p_w(z): friction and lateral ratio both raise K, and
 // lambda lowers p_w/p_h as the wall friction does, so with all four free a
 // valley of knobs fits a profile within the ensemble's noise (measured: 44 /
 // 10 deg, 0.08, 0.2 A/U fit a target of 32 / 14 deg, 0.3, 0 to 0.026). Each
 // pair is recovered with the other pinned by the bounds; the full search's
 // own test is that it fits (CalibrateCli).
-const Knobs kTruth{32.0, 14.0, 0.3, 4.0};
+const Knobs kTruth{32.0, 14.0, 0.3, 4.0, -0.5};
 
 // Calibrates against the ensemble of kTruth on a 0.1 m square (80 layers,
-// eight runs) with the angles or the bed-stress pair pinned at the truth.
+// sixteen runs) with the angles or the bed-stress knobs pinned at the truth.
 Calibration recover(bool pin_angles) {
   const geometry::SiloSection section = geometry::make_square(0.1);
   CaModel model;
@@ -69,7 +69,7 @@ Calibration recover(bool pin_angles) {
   model.lattice.grain_diameter_m = 0.006;
   model.params.layers = 80;
   model.params.grain_weight_N = 1150 * 9.81 * M_PI * 0.006 * 0.006 * 0.006 / 6;
-  model.runs = 8;
+  model.runs = 16;
   const WallProfile target = run_model(model, kTruth);
   EXPECT_EQ(target.z_m.size(), 80u);
   EXPECT_EQ(misfit(target, run_model(model, kTruth)).combined, 0.0);
@@ -80,15 +80,17 @@ Calibration recover(bool pin_angles) {
   } else {
     b.lateral_lo = b.lateral_hi = kTruth.lateral_ratio;
     b.mobilisation_lo_R = b.mobilisation_hi_R = kTruth.wall_mobilisation_R;
+    b.surface_lo = b.surface_hi = kTruth.wall_mobilisation_surface;
   }
   const Calibration c = calibrate(model, target, b, 0.1);
   std::printf(
-      "recovered %.3f / %.3f deg, %.3f, %.3f A/U (made with %.1f / %.1f, %.2f, %.1f), misfit %.4f, %zu "
-      "evaluations\n",
+      "recovered %.3f / %.3f deg, %.3f, %.3f A/U from %.3f (made with %.1f / %.1f, %.2f, %.1f from %.2f), "
+      "misfit %.4f, %zu evaluations\n",
       c.knobs.friction_angle_deg, c.knobs.wall_friction_angle_deg, c.knobs.lateral_ratio,
-      c.knobs.wall_mobilisation_R, kTruth.friction_angle_deg, kTruth.wall_friction_angle_deg,
-      kTruth.lateral_ratio, kTruth.wall_mobilisation_R, c.misfit.combined, c.trace.size());
-  // Away from the exact knobs the eight runs' draws land differently: a
+      c.knobs.wall_mobilisation_R, c.knobs.wall_mobilisation_surface, kTruth.friction_angle_deg,
+      kTruth.wall_friction_angle_deg, kTruth.lateral_ratio, kTruth.wall_mobilisation_R,
+      kTruth.wall_mobilisation_surface, c.misfit.combined, c.trace.size());
+  // Away from the exact knobs the sixteen runs' draws land differently: a
   // profile scatters by some 2 % between neighbouring knobs.
   EXPECT_LT(c.misfit.combined, 0.04);
   EXPECT_FALSE(c.at_bound);
@@ -106,6 +108,15 @@ TEST(Calibrate, RecoversTheBedStressATargetWasMadeWith) {
   const Calibration c = recover(true);
   EXPECT_NEAR(c.knobs.lateral_ratio, kTruth.lateral_ratio, 0.05);
   EXPECT_NEAR(c.knobs.wall_mobilisation_R, kTruth.wall_mobilisation_R, 1.0);
+  // Depth and surface fraction trade along a valley too (a deeper ramp
+  // from a more reversed top, measured 3.75 A/U from -0.75): what the
+  // profile fixes best is the depth where the wall friction turns from
+  // holding the top down to carrying it, z_m (-s) / (1 - s).
+  EXPECT_NEAR(c.knobs.wall_mobilisation_surface, kTruth.wall_mobilisation_surface, 0.3);
+  auto crossing = [](const Knobs& k) {
+    return k.wall_mobilisation_R * -k.wall_mobilisation_surface / (1.0 - k.wall_mobilisation_surface);
+  };
+  EXPECT_NEAR(crossing(c.knobs), crossing(kTruth), 0.4);
 }
 
 }  // namespace

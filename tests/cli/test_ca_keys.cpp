@@ -73,7 +73,11 @@ TEST(CaKeys, BadValuesExitTwoNamingTheKey) {
            {"ca.wall_friction_angle=30", "ca.wall_friction_angle = 30 (--set): above the lattice's friction"},
            // tan(55 deg) > sqrt 2: a contact could pull its support up
            {"ca.friction_angle=55", "ca.friction_angle = 55 (--set): above 54.74 deg"},
-           {"ca.packing_fraction=0.8", "ca.packing_fraction = 0.8 (--set): must be in (0, 0.7405]"}}) {
+           {"ca.packing_fraction=0.8", "ca.packing_fraction = 0.8 (--set): must be in (0, 0.7405]"},
+           {"ca.wall_mobilisation_surface=-0.5",
+            "ca.wall_mobilisation_surface = -0.5 (--set): needs ca.wall_mobilisation > 0"},
+           {"ca.wall_mobilisation_surface=1.5",
+            "ca.wall_mobilisation_surface = 1.5 (--set): must be in [-1, 1]"}}) {
     const auto cfg = write_config("ca_keys_bad.ini", kSquare);
     const auto r = run_silo(
         "ca --config " + cfg.string() + " --out " + scratch_dir("ca_keys_bad").string() + " --set " + set,

@@ -39,6 +39,12 @@ struct CaParams {
   // settlement that mobilises it grows with the load above; 0: the full
   // limit at every depth (automaton.cpp, Sweep::sweep_boundary).
   double wall_mobilisation_m = 0.0;
+  // ca.wall_mobilisation_surface: the fraction of that limit mobilised at
+  // the surface, in [-1, 1], from which it grows linearly to 1 at
+  // wall_mobilisation_m. Below 0 the wall's friction is reversed: it holds
+  // the top of the bed down, as after a fill whose impact compressed the
+  // bed and which then sprang back up along the wall. 0: from nothing.
+  double wall_mobilisation_surface = 0.0;
 };
 
 struct CaLayerResult {

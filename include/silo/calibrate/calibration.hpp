@@ -3,7 +3,7 @@
 // (issue 17; docs/calibration.md). The CA on a rough wall of grains cannot
 // carry the DEM's wall friction (its wall contacts point 35 deg off the
 // vertical, so p_w/p_h >= sqrt 2), so the calibrated CA takes the smooth wall
-// and the `random` rule, and fits the four parameters that have no measured
+// and the `random` rule, and fits the five parameters that have no measured
 // counterpart in the lattice:
 //   - the lattice's friction angle (ca.friction_angle), which sets how far a
 //     load leans off the vertical and so the deep K = p_h/p_v;
@@ -11,7 +11,9 @@
 //   - the in-layer contacts' lateral ratio (ca.lateral_ratio): K near the
 //     surface, where the loads have not yet leant;
 //   - the depth over which the wall friction is mobilised
-//     (ca.wall_mobilisation, in A/U).
+//     (ca.wall_mobilisation, in A/U), and the fraction mobilised at the
+//     surface (ca.wall_mobilisation_surface; below 0 the wall holds the
+//     top down, as after a fast fill that springs back).
 // A grid and a compass search from its best points fit them
 // deterministically; the profile, not each knob, is what the fit
 // determines (docs/calibration.md).
@@ -47,8 +49,9 @@ Misfit misfit(const WallProfile& target, const WallProfile& model);
 struct Knobs {
   double friction_angle_deg = 0.0;
   double wall_friction_angle_deg = 0.0;
-  double lateral_ratio = 0.0;        // ca.lateral_ratio: the in-layer contacts' sigma_h / sigma_v
-  double wall_mobilisation_R = 0.0;  // ca.wall_mobilisation: depth of full wall friction, in A/U
+  double lateral_ratio = 0.0;              // ca.lateral_ratio: the in-layer contacts' sigma_h / sigma_v
+  double wall_mobilisation_R = 0.0;        // ca.wall_mobilisation: depth of full wall friction, in A/U
+  double wall_mobilisation_surface = 0.0;  // ca.wall_mobilisation_surface: fraction mobilised at z = 0
 };
 
 // The search box; the smooth wall also needs wall <= friction (a wall
@@ -60,6 +63,7 @@ struct Bounds {
   // an edge of the search: an optimum there is determined.
   double lateral_lo = 0.0, lateral_hi = 1.2;
   double mobilisation_lo_R = 0.0, mobilisation_hi_R = 12.0;  // likewise: 0 is the full friction everywhere
+  double surface_lo = -1.0, surface_hi = 1.0;                // both physical bounds
 };
 
 // The automaton to calibrate: section, lattice options (wall = smooth is
@@ -91,10 +95,11 @@ struct Calibration {
   double step_deg = 0.0;          // the compass step at the end (the knobs' resolution)
 };
 
-// Grid of 6 x 7 x 3 x 3 points over the box (friction, wall friction,
-// lateral ratio, wall mobilisation), then a compass search from each of the
-// three best grid points with steps halved down to `resolution_deg` (the
-// lateral ratio steps 1/50 of the degrees', the mobilisation depth 1/5);
+// Grid of 6 x 7 x 3 x 3 x 3 points over the box (friction, wall friction,
+// lateral ratio, wall mobilisation depth and surface fraction), then a
+// compass search from each of the three best grid points with steps halved
+// down to `resolution_deg` (the lateral ratio steps 1/50 of the degrees',
+// the mobilisation depth 1/5, the surface fraction 1/20);
 // the best end wins. Deterministic: the same inputs give the same knobs.
 Calibration calibrate(const CaModel& model, const WallProfile& target, const Bounds& bounds = {},
                       double resolution_deg = 0.05);
