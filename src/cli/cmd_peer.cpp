@@ -79,7 +79,7 @@ int run_import(const CommonOptions& opts) {
   // The layout from the window's first state, as silo dem makes it when its window opens.
   const dem::BandLayout layout =
       dem::make_bands(snaps.front().grains, dem::band_geometry(c.silo.section.area_m2(), setup.walls),
-                      p.band_height_m.value_or(2.0 * d));
+                      dem::band_height_or_default(p, d));
   dem::BandSums sums;
   peer::ImportLog log;
   for (const auto& [name, text] : texts) log.files.push_back(name);

@@ -164,8 +164,7 @@ void settle_iteration(Engine& e, FillState& st, const DemParams& p, double d_m, 
   }
   if (!stop) return;
   st.stop_time_s = e.time_s();
-  st.layout =
-      make_bands(e.grains(), band_geometry(area_m2, e.setup().walls), p.band_height_m.value_or(2.0 * d_m));
+  st.layout = make_bands(e.grains(), band_geometry(area_m2, e.setup().walls), band_height_or_default(p, d_m));
   st.window_steps =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p.average_time_s / dt)));
   st.phase = FillPhase::average;

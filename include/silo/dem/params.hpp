@@ -57,7 +57,7 @@ struct DemParams {
   double average_time_s = 0.02;                        // final averaging window, run after the stop
   int sample_every = 100;                              // steps between samples in the window
   int output_every = 1000;                // steps between energy rows / progress lines / stop tests
-  std::optional<double> band_height_m{};  // absent: 2 d
+  std::optional<double> band_height_m{};  // absent: 2 d (band_height_or_default)
   std::optional<double>
       discharge_at_s{};  // open the floor outlet then (not before the fill's window ends); absent: none
   double discharge_time_s = 1.0;       // length of the discharge (s)
@@ -65,6 +65,11 @@ struct DemParams {
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0: none)
   std::uint64_t vtk_every = 0;  // steps between VTK frames (0: none, or 10 output_every with output.vtk)
 };
+
+// The measurement bands' height: dem.band_height, or two grain diameters d_m.
+inline double band_height_or_default(const DemParams& p, double d_m) {
+  return p.band_height_m.value_or(2.0 * d_m);
+}
 
 // Throws InputError naming the dem.* key, the value and the limit.
 void validate(const DemParams& p);
