@@ -102,9 +102,9 @@ SplitResult split_cones(const Vec3& F, const ContactSet& c);
 // the grain down (the grain drags the wall up), or, where the range was
 // mirrored (CaParams::wall_mobilisation_surface < 0), hold it up.
 // Statically admissible, only against the filling history; the automaton
-// uses it where the one-sided range admits no split (first with vertical-plane friction, then with the
-// cones of split_cones). ok = false if there is no smooth-wall contact or
-// still no split.
+// uses it where the one-sided range admits no split (first with
+// vertical-plane friction, then with the cones of split_cones). ok = false
+// if there is no smooth-wall contact or still no split.
 SplitResult split_wall_reversed(const Vec3& F, const ContactSet& c);
 
 // Where no split within the friction limits exists (a load tilted beyond the
