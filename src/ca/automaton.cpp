@@ -114,10 +114,12 @@ void Sweep::sweep_boundary(int k, const Phase& ph, LayerSums& sums) {
   // The wall friction mobilised at this layer's depth (CaParams::
   // wall_mobilisation_m, _surface): the smooth-wall contacts' limits scaled,
   // their range mirrored where it is negative (the wall pulls the grain down).
+  // Where the ramp is complete (below z_m, or no ramp at all) the full limit
+  // exactly, whatever the surface fraction: s0 + (1 - s0) need not be 1.
   const double s0 = par_.wall_mobilisation_surface;
   const double ramp =
       par_.wall_mobilisation_m > 0.0 ? std::min(1.0, (k + 0.5) * lat_.h() / par_.wall_mobilisation_m) : 1.0;
-  const double mobilised = s0 == 0.0 ? ramp : s0 + (1.0 - s0) * ramp;
+  const double mobilised = s0 == 0.0 || ramp == 1.0 ? ramp : s0 + (1.0 - s0) * ramp;
   ContactSet scaled;
   for (const std::int32_t index : own_split_boundary_[p]) {
     const BoundarySite& b = ph.boundary[index];

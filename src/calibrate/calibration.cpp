@@ -109,8 +109,8 @@ WallProfile run_model(const CaModel& model, const Knobs& knobs) {
   p.rule = ca::parse_rule("random");
   p.lateral_ratio = knobs.lateral_ratio;
   p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
-  // Without a mobilisation depth the surface's fraction means nothing.
-  p.wall_mobilisation_surface = knobs.wall_mobilisation_R > 0.0 ? knobs.wall_mobilisation_surface : 0.0;
+  // Without a mobilisation depth the automaton leaves the surface fraction unused.
+  p.wall_mobilisation_surface = knobs.wall_mobilisation_surface;
   ca::EnsembleOptions eo;
   eo.runs = model.runs;
   eo.seed0 = model.seed0;
