@@ -15,6 +15,7 @@ add_library(silo_cli STATIC
   cmd_calibrate.cpp
   cmd_compare.cpp
   cmd_peer.cpp
+  cmd_element.cpp
   mpi_team.cpp)
 add_library(silo::cli ALIAS silo_cli)
 target_link_libraries(silo_cli PUBLIC silo::io silo::peer silo::calibrate PRIVATE Boost::program_options silo_warnings)

@@ -33,6 +33,8 @@ struct CommonOptions {
   std::filesystem::path resume_file;       // empty: the newest checkpoint in out_dir
   std::optional<double> max_memory_bytes;  // --max-memory: below the machine's available memory
   std::vector<std::string> positional;     // the words after the command (kArguments)
+  std::string test;                        // element --test NAME[,NAME]
+  std::filesystem::path write_material;    // element --write-material DIR
 };
 
 // --threads, or every core.
@@ -50,6 +52,7 @@ enum OptionBit : unsigned {
   kNoDem = 1u << 3,
   kAllowInvalid = 1u << 4,
   kArguments = 1u << 5,  // words after the command (export/import: the peer, the dump files)
+  kTest = 1u << 6,       // element: --test, --write-material
 };
 
 struct Command {
@@ -134,5 +137,6 @@ int run_calibrate(const CommonOptions& opts);
 int run_compare(const CommonOptions& opts);
 int run_export(const CommonOptions& opts);
 int run_import(const CommonOptions& opts);
+int run_element(const CommonOptions& opts);
 
 }  // namespace silo::cli

@@ -5,6 +5,7 @@
 
 #include "cli.hpp"
 #include "silo/io/config_words.hpp"
+#include "silo/io/element_config.hpp"
 #include "silo/io/references.hpp"
 
 namespace silo::cli {
@@ -34,6 +35,7 @@ Sections read_sections(const io::Config& c) {
   check_compare_keys(c);
   r.has_calibrate = section_present(c, "calibrate.");
   r.calibrate = read_calibrate_keys(c);
+  io::read_element_params(c);  // [element]: its limits, as silo element reads them
   return r;
 }
 

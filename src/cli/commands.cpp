@@ -47,8 +47,13 @@ const std::vector<Command>& commands() {
        "silo import liggghts out/lig/dump.atoms.* --config configs/goda_ebert.ini "
        "--set dem.grains=20000 --out out/lig_import\n"
        "    the band pressures, stress and packing of the deck's window, with the references"},
+      {"element", "--config FILE --test NAME [options]",
+       "DEM element tests of the config's grains: K0 (oedometer), friction angles (triaxial)", run_element,
+       kSeed | kThreads | kAllowInvalid | kTest, "material dem element output",
+       "silo element --config configs/compare_square.ini --test all --out out/element\n"
+       "    a 3,000-grain box: K0 on loading and unloading, phi_peak and phi_cs from two confining stresses"},
       {"check", "--config FILE", "validate the config and print the derived geometry", run_check, 0,
-       "silo material reference ca ensemble deposit dem compare calibrate output",
+       "silo material reference ca ensemble deposit dem compare calibrate element output",
        "silo check --config configs/lshape_polygon.ini\n"
        "    the section's area, perimeter and A/U, and every model's set-up, without running one"},
   };

@@ -61,7 +61,9 @@ void refuse_unused_options(const Command& cmd, const po::variables_map& vm) {
                                                        {kThreads, "threads"},
                                                        {kResume, "resume"},
                                                        {kNoDem, "no-dem"},
-                                                       {kAllowInvalid, "allow-unsettled"}};
+                                                       {kAllowInvalid, "allow-unsettled"},
+                                                       {kTest, "test"},
+                                                       {kTest, "write-material"}};
   for (const auto& [bit, name] : optional) {
     if ((cmd.options & bit) != 0 || vm.count(name) == 0 || vm[name].defaulted()) continue;
     const std::string why =
@@ -137,7 +139,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   CommonOptions o;
   o.command = cmd.name;
   std::vector<std::string> configs;
-  std::string out = "out", resume;
+  std::string out = "out", resume, write_material;
   std::uint64_t seed = 0;
   int threads = 0;
   std::string max_memory;
@@ -165,6 +167,10 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   add(kAllowInvalid, "allow-unsettled", po::bool_switch(&o.allow_invalid),
       "exit 0 for a finished run whose result is not valid (a DEM bed that did not settle); the files "
       "still say so");
+  add(kTest, "test", po::value<std::string>(&o.test),
+      "the element test: oedometer | triaxial | all, or a comma list");
+  add(kTest, "write-material", po::value<std::string>(&write_material),
+      "write the measured material as a config fragment material.ini into DIR (needs the triaxial)");
   add(0, "max-memory", po::value<std::string>(&max_memory),
       "refuse a run estimated to need more (e.g. 4GiB; default: the memory available)");
   add(0, "quiet,q", po::bool_switch(&o.quiet), "no progress or table on stdout/stderr");
@@ -199,6 +205,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
   o.config_paths.assign(configs.begin(), configs.end());
   o.out_dir = out;
   if (vm.count("seed")) o.seed = seed;
+  if (vm.count("write-material")) o.write_material = write_material;
   if (vm.count("resume")) {
     o.resume = true;
     o.resume_file = resume;

@@ -81,6 +81,7 @@ void Engine::open_outlet() {
 
 void Engine::step(bool record) {
   kick_drift();
+  for (PlaneWall& w : s_.walls.planes) w.offset_m += w.speed_m_s * s_.dt_s;
   update_neighbours();
   compute_forces(record, 0.5 * s_.dt_s);  // with the closing half kick
   time_s_ += s_.dt_s;
@@ -126,10 +127,32 @@ void Engine::kick_drift() {
 
 void Engine::update_neighbours() {
   const double half_skin = 0.5 * s_.skin_m;
-  if (lists_.pos_at_build.size() == p_.size() && max_disp2_ <= half_skin * half_skin) return;
+  // A grain and a plane may each close half the skin of their gap.
+  bool planes_moved = plane_offset_at_build_.size() != s_.walls.planes.size();
+  for (std::size_t k = 0; k < s_.walls.planes.size() && !planes_moved; ++k)
+    planes_moved = std::abs(s_.walls.planes[k].offset_m - plane_offset_at_build_[k]) > half_skin;
+  if (lists_.pos_at_build.size() == p_.size() && max_disp2_ <= half_skin * half_skin && !planes_moved) return;
   rebuild(p_, lists_, grid_, s_.walls, s_.skin_m, s_.parallel_min);
   make_pair_constants();
   max_disp2_ = 0.0;
+  plane_offset_at_build_.clear();
+  for (const PlaneWall& w : s_.walls.planes) plane_offset_at_build_.push_back(w.offset_m);
+}
+
+void Engine::set_friction(double mu_grain, double mu_wall) {
+  std::visit(
+      [&](auto& law) {
+        law.grain.mu = mu_grain;
+        law.wall.mu = mu_wall;
+      },
+      s_.law);
+  make_pair_constants();
+}
+
+std::vector<Vec3> Engine::facet_forces() const {
+  std::vector<Vec3> f(s_.walls.facet_count(), Vec3::Zero());
+  for (std::size_t e = 0; e < lists_.wall_facet.size(); ++e) f[lists_.wall_facet[e]] += lists_.wall_force[e];
+  return f;
 }
 
 void Engine::make_pair_constants() {

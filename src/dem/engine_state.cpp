@@ -17,7 +17,7 @@
 namespace silo::dem {
 namespace {
 
-constexpr std::uint32_t kStateTag = 0x454e4734;  // "ENG4": per-grain work (ENG3: per-entry touching flags)
+constexpr std::uint32_t kStateTag = 0x454e4735;  // "ENG5": plane walls (ENG4: per-grain work)
 
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {
@@ -44,6 +44,9 @@ void Engine::save_state(ByteWriter& out) const {
   out.put(removed_kg_);
   out.put(removed_dissipation_J_);
   out.put(static_cast<std::uint8_t>(s_.walls.outlet_open));
+  out.put(std::uint64_t(s_.walls.planes.size()));
+  for (const PlaneWall& w : s_.walls.planes) out.put(w.offset_m), out.put(w.speed_m_s);
+  out.put(plane_offset_at_build_);
 }
 
 void Engine::load_state(ByteReader& in) {
@@ -82,6 +85,10 @@ void Engine::load_state(ByteReader& in) {
   in.get(removed_kg_);
   in.get(removed_dissipation_J_);
   s_.walls.outlet_open = in.get<std::uint8_t>() != 0;
+  if (in.get<std::uint64_t>() != s_.walls.planes.size())
+    throw InputError("plane walls differ from this set-up's");
+  for (PlaneWall& w : s_.walls.planes) in.get(w.offset_m), in.get(w.speed_m_s);
+  in.get(plane_offset_at_build_);
   p_ = std::move(p);
   lists_ = std::move(l);
   rec_ = std::move(rec);

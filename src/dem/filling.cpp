@@ -72,12 +72,8 @@ Particles lattice_grains(const geometry::SiloSection& section, double height_m, 
   return out;
 }
 
-SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
-                            const DemParams& p) {
+EngineSetup make_engine_setup(double d_m, double rho_kg_m3, const DemParams& p, double& t_contact_s) {
   validate(p);
-  if (p.discharge_at_s && silo.outlet.shape == geometry::OutletShape::none)
-    throw InputError("dem.discharge_at = " + number_text(*p.discharge_at_s, 6) +
-                     " s: the silo has no outlet to open (silo.outlet_shape = none)");
   const RadiusDistribution sizes = grain_sizes(p, d_m);
   const double r = sizes.max_radius_m();
   // The law's two classes: the largest grains (all of them for one size).
@@ -115,10 +111,21 @@ SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, doub
   s.dt_s = resolve_time_step(p, t_c);
   s.max_radius_m = r;
   s.grid_grains = p.grains;
-  s.walls = make_walls(silo);
-  s.walls.outlet = silo.outlet;
   s.skin_m = p.skin_m.value_or(0.5 * d_m);
   s.damping_1_s = p.damping_1_s;
+  t_contact_s = t_c;
+  return s;
+}
+
+SiloEngine make_silo_engine(const geometry::SiloGeometry& silo, double d_m, double rho_kg_m3,
+                            const DemParams& p) {
+  if (p.discharge_at_s && silo.outlet.shape == geometry::OutletShape::none)
+    throw InputError("dem.discharge_at = " + number_text(*p.discharge_at_s, 6) +
+                     " s: the silo has no outlet to open (silo.outlet_shape = none)");
+  double t_c = 0.0;
+  EngineSetup s = make_engine_setup(d_m, rho_kg_m3, p, t_c);
+  s.walls = make_walls(silo);
+  s.walls.outlet = silo.outlet;
   const Vec2 lo = silo.section.bbox_min(), hi = silo.section.bbox_max();
   s.domain_min = Vec3(lo.x() - d_m, lo.y() - d_m, s.walls.floor_z_m - d_m);
   s.domain_max = Vec3(hi.x() + d_m, hi.y() + d_m, silo.height_m + 2 * d_m);

@@ -236,6 +236,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
   Vec3* __restrict wall_xi = lists_.wall_xi.data();
   Vec3* __restrict wall_force = lists_.wall_force.data();
   Vec3* __restrict wall_point = lists_.wall_point.data();
+  const bool moving_walls = !s_.walls.planes.empty();
   return [=, this](std::size_t i) {
     V3 f = v3(force[i]);
     V3 t = v3(torque[i]);
@@ -271,7 +272,8 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       const V3 nrm = (xi_pos - v3(w.point)) / w.distance_m;  // from the wall to the grain
       const double delta = ri - w.distance_m;
       const double arm = ri - 0.5 * delta;
-      const V3 v_rel = vi - arm * cross(wi, nrm);
+      V3 v_rel = vi - arm * cross(wi, nrm);
+      if (moving_walls) v_rel = v_rel - v3(s_.walls.velocity(wall_facet[e]));  // static facets: as before
       V3 xi = v3(wall_xi[e]);
       const PairConstants& pc = PerPair ? grain_wall_pc[i] : pc_class;
       const ContactForceT<double> cf = contact_force<Law>(pc, delta, nrm, v_rel, dt, xi);

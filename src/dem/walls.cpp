@@ -1,6 +1,7 @@
 #include "silo/dem/walls.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace silo::dem {
@@ -76,6 +77,7 @@ Vec3 nearest_on_hopper(const HopperFacet& f, const Vec3& c, bool& on_face, bool&
 }
 
 Vec3 Walls::outward_normal(std::size_t f) const {
+  if (is_plane(f)) return -planes[f - first_plane()].inward_normal;
   if (is_floor(f)) return Vec3(0, 0, -1);
   if (is_hopper(f)) return -hopper[f - sides.size()].inward_normal;
   const Vec2& n = sides[f].outward_normal;
@@ -84,6 +86,13 @@ Vec3 Walls::outward_normal(std::size_t f) const {
 
 WallPoint3 Walls::nearest(std::size_t f, const Vec3& c) const {
   WallPoint3 w;
+  if (is_plane(f)) {
+    const PlaneWall& pl = planes[f - first_plane()];
+    w.distance_m = pl.inward_normal.dot(c) - pl.offset_m;
+    w.point = c - w.distance_m * pl.inward_normal;
+    w.counted = w.distance_m > 0.0;  // a grain that got behind it has left the box
+    return w;
+  }
   if (is_floor(f)) {
     const Vec2 p(c.x(), c.y());
     if (outlet_open && outlet.contains(p)) {
@@ -118,6 +127,10 @@ WallPoint3 Walls::nearest(std::size_t f, const Vec3& c) const {
 }
 
 double Walls::distance(std::size_t f, const Vec3& c) const {
+  if (is_plane(f)) {
+    const PlaneWall& pl = planes[f - first_plane()];
+    return std::abs(pl.inward_normal.dot(c) - pl.offset_m);
+  }
   if (is_floor(f)) {
     if (outlet_open && outlet.contains(Vec2(c.x(), c.y()))) return nearest(f, c).distance_m;
     return std::abs(c.z() - floor_z_m);

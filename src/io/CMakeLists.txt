@@ -19,7 +19,8 @@ add_library(silo_io
   footprint.cpp
   dem_config.cpp
   deposit_config.cpp
+  element_config.cpp
   stl.cpp)
 add_library(silo::io ALIAS silo_io)
-target_link_libraries(silo_io PUBLIC silo::common silo::geometry silo::material silo::reference silo::ca silo::dem silo::deposit
+target_link_libraries(silo_io PUBLIC silo::common silo::geometry silo::material silo::reference silo::ca silo::dem silo::element silo::deposit
   nlohmann_json::nlohmann_json)

@@ -160,6 +160,20 @@ const std::vector<KeyInfo>& known_keys() {
        "back-propagate with the CA's friction rule, no-lift condition (true, default) or frictionless "
        "(false)"},
       {"deposit.max_roll_steps", "bound on fall/roll stages per grain (default 200)"},
+      {"element.grains", "grains of an element test's box (default 3000)"},
+      {"element.inertial_number",
+       "cap on I = eps_dot d / sqrt(p / rho_s) while a sample is loaded (default 2e-4; quasi-static: < "
+       "1e-3)"},
+      {"element.prep_inertial_number",
+       "the same for the isotropic compression that makes the sample (default 5e-3)"},
+      {"element.prep_friction",
+       "grain friction while the sample is compressed: lower gives a denser sample (default dem.friction)"},
+      {"element.stresses",
+       "oedometer: vertical stresses to load to, then unload through (Pa, default 1e4, 2e4, 4e4)"},
+      {"element.confining", "triaxial: confining stresses, one sample each (Pa, default 1e4, 2e4)"},
+      {"element.max_strain", "triaxial: axial strain to load to (default 0.2)"},
+      {"element.tolerance", "relative stress error of a servo at rest (default 0.01)"},
+      {"element.max_time", "time limit of one stage of a test (s, default 10)"},
       {"output.vtk", "write VTK files (true|false, default false)"},
       {"output.plot",
        "write <command>_profile.png of p_h(z) by share/silo/plot_profile.py beside bin/ (or "

@@ -105,24 +105,46 @@ std::string read_word(const RawConfig& raw, const std::string& key, const std::s
   return t;
 }
 
+namespace {
+
+// A whole word as one finite number: a stream's >> would take "0.002x" as 0.002.
+bool finite_number(const std::string& w, double& v) {
+  const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+  return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
+}
+
+}  // namespace
+
+std::vector<double> read_number_list(const RawConfig& raw, const std::string& key,
+                                     const std::vector<double>& fallback) {
+  if (!has_key(raw, key)) return fallback;
+  std::vector<double> out;
+  std::stringstream ss(read_word(raw, key, ""));
+  for (std::string item; std::getline(ss, item, ',');) {
+    double v = 0.0;
+    if (!finite_number(trim(item), v))
+      throw InputError(describe(raw, key) + ": '" + trim(item) +
+                       "' is not a number (expected \"a, b, ...\")");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(describe(raw, key) + ": empty list");
+  return out;
+}
+
 std::vector<RadiusClass> parse_radius_list(const RawConfig& raw, const std::string& key) {
   std::vector<RadiusClass> out;
   std::stringstream ss(read_word(raw, key, ""));
   std::string item;
   while (std::getline(ss, item, ',')) {
     // One or two whole numbers: a stream's >> would take "0.002 w" as the
-    // radius with weight 1, and "0.002x" as 0.002.
+    // radius with weight 1.
     std::istringstream in(item);
     std::vector<std::string> words;
     for (std::string w; in >> w;) words.push_back(w);
     if (words.empty()) throw InputError(describe(raw, key) + ": expected \"r1 w1, r2 w2, ...\"");
     RadiusClass c;
-    const auto number = [](const std::string& w, double& v) {
-      const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
-      return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
-    };
-    if (words.size() > 2 || !number(words[0], c.radius_m) ||
-        (words.size() == 2 && !number(words[1], c.weight)) || !(c.radius_m > 0.0) || !(c.weight > 0.0))
+    if (words.size() > 2 || !finite_number(words[0], c.radius_m) ||
+        (words.size() == 2 && !finite_number(words[1], c.weight)) || !(c.radius_m > 0.0) || !(c.weight > 0.0))
       throw InputError(describe(raw, key) + ": '" + trim(item) +
                        "' is not 'radius weight' with both positive numbers");
     out.push_back(c);

@@ -180,6 +180,15 @@ std::vector<Row> rows() {
       {"ca", "max_memory_unit", w, "--max-memory 5Q", "--max-memory '5Q': unknown unit 'Q'", "--max-memory"},
       {"dem", "max_memory_negative", dem, "--max-memory=-1G", "--max-memory '-1G': must be a positive size",
        "--max-memory"},
+      {"element", "element_grains", w + "[element]\ngrains = 2\n", "--test triaxial", "element.grains = 2",
+       "@:9"},
+      {"element", "element_stresses_order", w, "--test oedometer --set element.stresses=2e4,1e4",
+       "element.stresses = 10000: the levels must increase", "--set"},
+      {"element", "element_list_word", w, "--test triaxial --set element.confining=1e4,abc",
+       "element.confining = 1e4,abc", "--set"},
+      {"element", "element_test_word", w, "--test shear", "--test shear: unknown test 'shear'", "--test"},
+      {"element", "element_material_needs_triaxial", w, "--test oedometer --write-material WM",
+       "--write-material", "needs the triaxial"},
       {"check", "calibrate_runs", w + "[calibrate]\nruns = 1\n", "", "calibrate.runs = 1", "@:9"},
       {"check", "dem_restitution", w + "[dem]\nrestitution = 2\n", "", "dem.restitution = 2", "@:9"},
       {"check", "deposit_wall", w, "--set deposit.wall=glass", "deposit.wall = glass", "--set"},
@@ -253,6 +262,6 @@ TEST(BadInputs, EveryRowExitsTwoNamingKeyValueAndOriginAndWritesNothing) {
           << where << "stderr was '" << r.err << "', expected '" << needle << "'";
     EXPECT_EQ(contents(out), before) << where << "--out changed";
   }
-  for (const char* c : {"janssen", "ca", "ensemble", "deposit", "dem", "compare", "check"})
+  for (const char* c : {"janssen", "ca", "ensemble", "deposit", "dem", "compare", "element", "check"})
     EXPECT_GE(per_command[c], 3) << c;
 }

@@ -1,5 +1,5 @@
-// Every command with a --threads option (ensemble, dem, compare, calibrate)
-// run through the binary on 1, 2 and 3 threads must write the same files:
+// Every command with a --threads option (ensemble, dem, compare, calibrate,
+// element) run through the binary on 1, 2 and 3 threads must write the same files:
 // each CSV, checkpoint, VTK file and fragment byte for byte, each JSON
 // summary once the fields that measure the machine rather than the run are
 // removed (by name: run times, rates, memory, the thread count). This
@@ -180,4 +180,19 @@ TEST(Threads, CalibrateWritesTheSameFilesOn1To3Threads) {
   expect_same_files_on_1_2_3_threads(
       "thr_calibrate", "calibrate --seed 1 --config " + cfg.string() + " --set calibrate.dem_run=" +
                            dem.string() + " --set calibrate.runs=4 --set calibrate.resolution=1");
+}
+
+// The element tests' box on the team (600 grains, past dem::kParallelMin):
+// the preparation's six servos, then the triaxial's side servos and its
+// samples to 2 % strain. One confining stress leaves the envelope
+// undetermined (exit 3, the same on every thread count).
+TEST(Threads, ElementWritesTheSameFilesOn1To3Threads) {
+  const auto cfg = write_config(
+      "thr_el.ini",
+      "[silo]\nshape = square\nside = 0.1\nheight = 0.2\n"
+      "[material]\ngrain_diameter = 0.006\ndensity = 1150\nfriction_angle = 26.565\nwall_friction_angle = "
+      "20\n"
+      "[element]\ngrains = 600\ninertial_number = 1e-3\nprep_inertial_number = 1e-2\nconfining = 1e4\n"
+      "max_strain = 0.02\n");
+  expect_same_files_on_1_2_3_threads("thr_element", "element --test triaxial --config " + cfg.string(), {3});
 }

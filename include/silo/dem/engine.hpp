@@ -129,6 +129,16 @@ class Engine {
   std::size_t remove_below(double z_m);
   // Opens the floor outlet (Walls::outlet) for the rest of the run.
   void open_outlet();
+  // A plane wall's speed along its inward normal from the next step on
+  // (Walls::planes, index k); the engine moves it by speed dt each step.
+  void set_plane_speed(std::size_t k, double speed_m_s) { s_.walls.planes.at(k).speed_m_s = speed_m_s; }
+  // Coulomb coefficients of grain-grain and grain-wall contacts from the
+  // next step on (element tests compress a sample at one friction and test
+  // it at another); an open contact's spring is capped at the new limit.
+  void set_friction(double mu_grain, double mu_wall);
+  // The force of every facet on the grains, summed over its contacts at the
+  // last force stage (in slot order), N; index as Walls' facets.
+  std::vector<Vec3> facet_forces() const;
   double removed_kg() const { return removed_kg_; }
 
   // Everything the next steps read, bit for bit: grains, lists and their
@@ -191,7 +201,8 @@ class Engine {
   std::vector<PairConstants> entry_pc_, wall_pc_;  // make_pair_constants; empty for one size
   std::size_t last_touching_ = 0;  // touching pairs at the last fused force stage (picks its gather)
   GrainRecord rec_;
-  double max_disp2_ = 0.0;  // m^2, since the last build
+  double max_disp2_ = 0.0;                     // m^2, since the last build
+  std::vector<double> plane_offset_at_build_;  // Walls::planes' offsets at the last build
   double time_s_ = 0.0;
   std::uint64_t steps_ = 0;
   double inserted_J_ = 0.0;  // see Energies::inserted_J

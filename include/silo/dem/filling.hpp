@@ -46,6 +46,11 @@ struct SiloEngine {
   std::optional<Inserter> inserter;  // insert = rain | point (the engine starts empty)
 };
 
+// The law's constants for the config's grains (d, rho), the time step
+// (t_contact_s returns the shortest collision), skin and damping; no walls,
+// no domain. Throws InputError for bad parameters or a too large dt.
+EngineSetup make_engine_setup(double d_m, double rho_kg_m3, const DemParams& p, double& t_contact_s);
+
 // Law, walls, grid and the lattice (or the inserter) for one silo and grain
 // (d, rho). Throws InputError for bad parameters
 // or a too large dt.

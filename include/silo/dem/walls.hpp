@@ -52,6 +52,18 @@ struct HopperFacet {
   bool reflex_start = false;
 };
 
+// A moving plane (the element tests' box, element/): grains live on the side
+// n . x > offset_m and touch it at their foot point. It is infinite, so six
+// of them close a box without edges or corners to count. It translates along
+// its normal at speed_m_s (positive: into the grains), set between steps by
+// whoever drives it (a servo or a strain rate); the engine moves it with the
+// grains' drift and rebuilds the wall lists when it has moved skin/2.
+struct PlaneWall {
+  Vec3 inward_normal{0, 0, 1};  // unit
+  double offset_m = 0.0;        // n . x of the plane's points
+  double speed_m_s = 0.0;       // along inward_normal
+};
+
 struct WallPoint3 {
   bool counted = false;  // false where the point is shadowed (see above)
   Vec3 point{0, 0, 0};   // nearest point of the facet, m
@@ -66,10 +78,19 @@ struct Walls {
   bool floor = true;                // the last facet index is the floor
   geometry::Outlet outlet;          // opening in the floor (shape none: none)
   bool outlet_open = false;         // closed: the floor is whole
+  std::vector<PlaneWall> planes;    // facet indices after the floor (empty in a silo)
 
-  std::size_t facet_count() const { return sides.size() + hopper.size() + (floor ? 1u : 0u); }
-  bool is_floor(std::size_t f) const { return f == sides.size() + hopper.size(); }
+  std::size_t facet_count() const { return first_plane() + planes.size(); }
+  bool is_floor(std::size_t f) const { return floor && f == sides.size() + hopper.size(); }
   bool is_hopper(std::size_t f) const { return f >= sides.size() && f < sides.size() + hopper.size(); }
+  std::size_t first_plane() const { return sides.size() + hopper.size() + (floor ? 1u : 0u); }
+  bool is_plane(std::size_t f) const { return f >= first_plane(); }
+  // Velocity of facet f's points, m/s: zero but for a moving plane.
+  Vec3 velocity(std::size_t f) const {
+    if (!is_plane(f)) return Vec3::Zero();
+    const PlaneWall& w = planes[f - first_plane()];
+    return w.speed_m_s * w.inward_normal;
+  }
   // Outward unit normal of facet f (into the wall), for the pressure accounting.
   Vec3 outward_normal(std::size_t f) const;
   // Nearest point of facet f to the centre c, with the counting rule applied.

@@ -52,6 +52,9 @@ std::uint64_t read_uint64(const RawConfig& raw, const std::string& key, std::uin
 bool read_bool(const RawConfig& raw, const std::string& key, bool fallback);
 std::string read_word(const RawConfig& raw, const std::string& key, const std::string& fallback);
 bool has_key(const RawConfig& raw, const std::string& key);
+// "a, b, c": finite numbers separated by commas.
+std::vector<double> read_number_list(const RawConfig& raw, const std::string& key,
+                                     const std::vector<double>& fallback);
 // "key = value (origin)" for messages about a value that parsed but is out of range.
 std::string describe(const RawConfig& raw, const std::string& key);
 // The grain sizes of `section` ("deposit", "dem"): `<section>.radii` (a listed
