@@ -266,24 +266,26 @@ void carry_ensemble_band(Entry& ens) {
                        {q.back(), "p_h_ensemble_" + q.back().substr(4, q.back().size() - 7)}};
 }
 
-// The DEM's keys over the config's at the scale s_dem. Rain-filled by default
-// (configs/compare_square.ini, cross-checked against LIGGGHTS:
-// docs/validation.md): all grains in over 1 s at 2 m/s from under the rim,
+// The DEM's keys over the config's at the scale s_dem. Rain-filled by
+// default, all grains in over kRainSeconds at 0.5 m/s from under the rim,
 // then settled; the config's [dem] keys win. A config that chooses its own
-// insertion keeps all its [dem] keys. The step is t_contact / 25, as the
-// LIGGGHTS-checked deck runs (1e-5 s there), not the single command's
-// cautious / 50: half the cost of the reference.
+// insertion keeps all its [dem] keys. The rain is the slower of the two
+// measured in docs/calibration.md (impact 0.8 gamma A/U, not 3 as all in
+// over 1 s at 2 m/s): on it a calibration transfers to another shape and to
+// half and twice the size, on the fast one it does not. The step is
+// t_contact / 25, as the LIGGGHTS-checked deck runs.
 std::vector<std::pair<std::string, std::string>> dem_sets(const io::Config& c, double n_fill, double s_dem) {
   const auto grains = std::int64_t(0.85 * n_fill * s_dem * s_dem * s_dem);
   std::vector<std::pair<std::string, std::string>> defaults{{"dem.grains", std::to_string(grains)},
                                                             {"dem.steps_per_contact", "25"},
                                                             {"dem.checkpoint_every", "20000"}};
+  constexpr double kRainSeconds = 1.8;
   if (!io::has_key(c.raw, "dem.insert"))
     defaults.insert(defaults.end(), {{"dem.insert", "rain"},
-                                     {"dem.rate", std::to_string(grains)},
-                                     {"dem.insert_speed", "2"},
-                                     {"dem.settle_time", "1.2"},
-                                     {"dem.max_time", "3"}});
+                                     {"dem.rate", std::to_string(double(grains) / kRainSeconds)},
+                                     {"dem.insert_speed", "0.5"},
+                                     {"dem.settle_time", "2"},
+                                     {"dem.max_time", "4"}});
   std::vector<std::pair<std::string, std::string>> sets;
   for (const auto& [key, value] : defaults)
     if (!io::has_key(c.raw, key)) sets.emplace_back(key, value);
