@@ -132,7 +132,7 @@ int run_element(const CommonOptions& opts) {
       std::printf("triaxial: no result (not valid: element_summary.json's invalid_reasons)\n");
     if (k0)
       std::printf("oedometer: K0 %.4f at the top of the first loading (Jaky of the config's phi %.4f)\n", *k0,
-                  1.0 - std::sin(c.material.friction_angle_deg * pi / 180.0));
+                  summary["oedometer"]["jaky_K0_config_phi"].get<double>());
     else if (tests.oedometer)
       std::printf("oedometer: no result (not valid: element_summary.json's invalid_reasons)\n");
     print_wrote(opts, wrote);

@@ -151,10 +151,17 @@ bool Box::run(const Drives& drives, double eps_cap_1_s, double max_time_s,
     drive(drives, eps_cap_1_s);
     const bool check = check_next();
     engine_.step(check);
-    if (check && done(measure())) return true;
+    if (check && done(measure())) {
+      stop_planes();
+      return true;
+    }
   }
-  for (std::size_t f = 0; f < kFaces; ++f) engine_.set_plane_speed(f, 0.0);
+  stop_planes();
   return false;
+}
+
+void Box::stop_planes() {
+  for (std::size_t f = 0; f < kFaces; ++f) engine_.set_plane_speed(f, 0.0);
 }
 
 bool Box::at_rest(const Drives& drives, const BoxMeasure& m, double tolerance, double unbalanced) {
@@ -188,7 +195,6 @@ Preparation prepare(Box& box, double stress_Pa, const dem::DemParams& p, const E
       return Box::at_rest(all, m, e.tolerance, unbalanced);
     });
   }
-  for (std::size_t f = 0; f < kFaces; ++f) box.engine().set_plane_speed(f, 0.0);
   out.steps = box.engine().steps() - start;
   out.at_end = box.measure();
   return out;

@@ -56,7 +56,7 @@ class Box {
   // Steps with the faces driven (stress servos capped at eps_cap_1_s) until
   // `done` holds at a check or max_time_s more has passed; false on the time
   // limit. A check is a recording step: the next step is one when
-  // `check_next()` says so.
+  // `check_next()` says so. The planes are at rest when it returns.
   bool run(const Drives& drives, double eps_cap_1_s, double max_time_s,
            const std::function<bool()>& check_next, const std::function<bool(const BoxMeasure&)>& done);
   // check_next for a check every n steps.
@@ -75,6 +75,7 @@ class Box {
  private:
   std::array<double, kFaces> face_stress_Pa() const;
   void drive(const Drives& drives, double eps_cap_1_s);
+  void stop_planes();
 
   // Set by the engine's construction (make_engine), so declared before it.
   double t_contact_s_ = 0.0, solid_volume_m3_ = 0.0;

@@ -43,13 +43,10 @@ OedometerResult run_oedometer(const dem::DemParams& p, double d_m, double rho_kg
     level.converged = box.run(d, cap, e.max_time_s, box.every(100), [&](const BoxMeasure& m) {
       // I from the lid's rate over the last check and the mean stress now.
       const double rate = (h_prev - m.length_m[2]) / m.length_m[2] / std::max(1e-30, m.time_s - t_prev);
-      const double p_mean =
-          (m.face_Pa[0] + m.face_Pa[1] + m.face_Pa[2] + m.face_Pa[3] + m.face_Pa[4] + m.face_Pa[5]) / 6.0;
-      level.max_inertial = std::max(level.max_inertial, inertial_at(rate, d_m, rho_kg_m3, p_mean));
+      level.max_inertial = std::max(level.max_inertial, inertial_at(rate, d_m, rho_kg_m3, m.mean_Pa()));
       h_prev = m.length_m[2], t_prev = m.time_s;
       return Box::at_rest(d, m, e.tolerance, p.settle_unbalanced);
     });
-    box.engine().set_plane_speed(z_hi, 0.0);
     level.at_rest = box.measure();
     level.axial_strain = (h0 - level.at_rest.length_m[2]) / h0;
     out.levels.push_back(level);

@@ -113,7 +113,7 @@ TriaxialResult run_triaxial(const dem::DemParams& p, double d_m, double rho_kg_m
           TriaxialPoint pt;
           pt.axial_strain = (h0 - m.length_m[2]) / h0;
           pt.volumetric_strain = (v0 - m.length_m[0] * m.length_m[1] * m.length_m[2]) / v0;
-          pt.sigma_1_Pa = 0.5 * (m.face_Pa[z_lo] + m.face_Pa[z_hi]);
+          pt.sigma_1_Pa = m.sigma_v_Pa();
           pt.sigma_3_Pa = m.sigma_h_Pa();
           pt.sin_phi = (pt.sigma_1_Pa - pt.sigma_3_Pa) / (pt.sigma_1_Pa + pt.sigma_3_Pa);
           pt.inertial = inertial_at(rate, d_m, rho_kg_m3, (pt.sigma_1_Pa + 2.0 * pt.sigma_3_Pa) / 3.0);

@@ -56,6 +56,9 @@ struct BoxMeasure {
   double asymmetry_Pa = 0.0;  // largest antisymmetric component of the unsymmetrised Love-Weber sum
   double sigma_h_Pa() const { return 0.25 * (face_Pa[0] + face_Pa[1] + face_Pa[2] + face_Pa[3]); }
   double sigma_v_Pa() const { return 0.5 * (face_Pa[4] + face_Pa[5]); }
+  double mean_Pa() const {  // p = (sigma_1 + sigma_2 + sigma_3) / 3: the six faces' mean
+    return (face_Pa[0] + face_Pa[1] + face_Pa[2] + face_Pa[3] + face_Pa[4] + face_Pa[5]) / 6.0;
+  }
 };
 
 // The isotropically compressed sample that a test starts from.
