@@ -16,7 +16,7 @@ CaLayerResult Sweep::layer(int k) {
   next_cells_ = lat_.phase((k + 1) % 3).cells;
   next_zeroed_ = 0;
   std::visit([&]<class R>(R) { sweep_sites<R>(k, ph, sums); }, rule_);
-  if (par_.lateral_ratio > 0.0) lateral(ph, sums);
+  if (par_.any_lateral()) lateral(ph, sums, par_.lateral_at((k + 0.5) * lat_.h()));
   std::swap(cur_, nxt_);
   counters_.site_updates += sums.sites;
   CaLayerResult out;
@@ -54,9 +54,9 @@ void Sweep::sweep_sites(int k, const Phase& ph, LayerSums& sums) {
 // takes c per missing neighbour, along its normal (Phase::wall_push_total).
 // Over a closed section the pushes sum to zero horizontally. The layer's
 // mean, not each grain's own load, sets c, as a lateral stress of the bed.
-void Sweep::lateral(const Phase& ph, LayerSums& sums) const {
+void Sweep::lateral(const Phase& ph, LayerSums& sums, double lambda) const {
   if (sums.sites == 0 || !(sums.vertical > 0.0)) return;
-  const double c = par_.lateral_ratio * (sums.vertical / double(sums.sites)) * lat_.h() / (1.5 * lat_.d());
+  const double c = lambda * (sums.vertical / double(sums.sites)) * lat_.h() / (1.5 * lat_.d());
   sums.wall_normal += c * ph.wall_push_total;
 }
 
@@ -268,7 +268,7 @@ double CaResult::balance_residual() const {
 }
 
 CaResult run_ca(const Lattice& lattice, const CaParams& params, const CaRunOptions& options) {
-  if (params.lateral_ratio > 0.0 && !lattice.phase(0).has_in_layer)
+  if (params.any_lateral() && !lattice.phase(0).has_in_layer)
     throw std::invalid_argument("ca.lateral_ratio > 0 needs a lattice built with in_layer_contacts");
   return detail::Sweep(lattice, params, options).run();
 }

@@ -122,7 +122,7 @@ class Sweep {
 
   // ca.lateral_ratio: the layer's in-layer contacts' push on the walls
   // (automaton.cpp).
-  void lateral(const Phase& ph, LayerSums& sums) const;
+  void lateral(const Phase& ph, LayerSums& sums, double lambda) const;
 
   // Interior sites, `normal`: per run, the frictionless shares of every site
   // (one vectorised loop, TripodKernel::frictionless_run), then the forces

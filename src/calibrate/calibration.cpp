@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "silo/ca/ensemble.hpp"
 #include "silo/common/vec.hpp"
@@ -21,16 +22,24 @@ double interpolate(const std::vector<double>& z, const std::vector<double>& v, d
   return v[j - 1] + t * (v[j] - v[j - 1]);
 }
 
-// The five knobs as a point, each axis with its box, its grid and its
+// The four searched knobs as a point (the lateral ratio's three are solved
+// at each point: fit_lateral), each axis with its box, its grid and its
 // compass step per degree of the angles' step.
-constexpr int kKnobs = 5;
+constexpr int kKnobs = 4;
 using Point = std::array<double, kKnobs>;
 
 Point point_of(const Knobs& k) {
-  return {k.friction_angle_deg, k.wall_friction_angle_deg, k.lateral_ratio, k.wall_mobilisation_R,
+  return {k.friction_angle_deg, k.wall_friction_angle_deg, k.wall_mobilisation_R,
           k.wall_mobilisation_surface};
 }
-Knobs knobs_of(const Point& x) { return Knobs{x[0], x[1], x[2], x[3], x[4]}; }
+Knobs knobs_of(const Point& x) {
+  Knobs k;
+  k.friction_angle_deg = x[0];
+  k.wall_friction_angle_deg = x[1];
+  k.wall_mobilisation_R = x[2];
+  k.wall_mobilisation_surface = x[3];
+  return k;
+}
 
 struct Axis {
   double lo, hi;
@@ -46,7 +55,7 @@ std::array<Axis, kKnobs> axes_of(const Bounds& b) {
   return {
       Axis{b.friction_lo_deg, b.friction_hi_deg, grid(b.friction_lo_deg, b.friction_hi_deg, 6), 1.0, true},
       Axis{b.wall_lo_deg, b.wall_hi_deg, grid(b.wall_lo_deg, b.wall_hi_deg, 7), 1.0, true},
-      Axis{b.lateral_lo, b.lateral_hi, grid(b.lateral_lo, b.lateral_hi, 3), 1.0 / 50.0, false},
+      // 0 (the full friction everywhere) is a physical bound, not an edge.
       Axis{b.mobilisation_lo_R, b.mobilisation_hi_R, grid(b.mobilisation_lo_R, b.mobilisation_hi_R, 3),
            1.0 / 5.0, false},
       // -1 (fully reversed) and 1 (fully mobilised) are physical bounds.
@@ -59,14 +68,48 @@ bool inside(const Point& x, const std::array<Axis, kKnobs>& ax) {
   return x[1] <= x[0];  // a smooth wall no rougher than the solid
 }
 
-bool on_edge(const Point& x, const std::array<Axis, kKnobs>& ax, double tol_deg) {
+bool on_edge(const Knobs& k, const std::array<Axis, kKnobs>& ax, const Bounds& b, double tol_deg) {
+  const Point x = point_of(k);
   for (int i = 0; i < kKnobs; ++i) {
     if (ax[i].grid == 1) continue;  // pinned
     const double tol = tol_deg * ax[i].per_deg;
     if ((ax[i].edge_at_high && ax[i].hi - x[i] < tol) || (ax[i].edge_at_low && x[i] - ax[i].lo < tol))
       return true;
   }
-  return false;
+  // The lateral ratios' upper bound is an edge; 0 (no in-layer stress) is physical.
+  const bool ramp = k.lateral_depth_R > 0.0;
+  return b.lateral_hi > b.lateral_lo &&
+         (b.lateral_hi - k.lateral_ratio < 1e-9 || (ramp && b.lateral_hi - k.lateral_ratio_surface < 1e-9));
+}
+
+// min over a, b in [lo, hi] of |a u + b v - y|^2: convex, so the minimum is
+// the free one if it lies in the box, else the best of the four edges'
+// (each a clamped one-variable minimum). Returns {a, b, value}.
+std::array<double, 3> box_least_squares(const std::vector<double>& u, const std::vector<double>& v,
+                                        const std::vector<double>& y, double lo, double hi) {
+  double uu = 0, vv = 0, uv = 0, uy = 0, vy = 0, yy = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    uu += u[i] * u[i], vv += v[i] * v[i], uv += u[i] * v[i];
+    uy += u[i] * y[i], vy += v[i] * y[i], yy += y[i] * y[i];
+  }
+  auto value = [&](double a, double b) {
+    return a * a * uu + b * b * vv + 2 * a * b * uv - 2 * a * uy - 2 * b * vy + yy;
+  };
+  auto clamp = [&](double x) { return std::clamp(x, lo, hi); };
+  std::array<double, 3> best{lo, lo, value(lo, lo)};
+  auto consider = [&](double a, double b) {
+    if (const double f = value(a, b); f < best[2]) best = {a, b, f};
+  };
+  const double det = uu * vv - uv * uv;
+  if (det > 1e-12 * uu * vv) {
+    const double a = (uy * vv - vy * uv) / det, b = (vy * uu - uy * uv) / det;
+    if (a >= lo && a <= hi && b >= lo && b <= hi) consider(a, b);
+  }
+  for (const double edge : {lo, hi}) {
+    consider(edge, vv > 0 ? clamp((vy - edge * uv) / vv) : lo);  // a at an edge
+    consider(uu > 0 ? clamp((uy - edge * uv) / uu) : lo, edge);  // b at an edge
+  }
+  return best;
 }
 
 }  // namespace
@@ -98,19 +141,25 @@ Misfit misfit(const WallProfile& target, const WallProfile& model) {
   return m;
 }
 
-WallProfile run_model(const CaModel& model, const Knobs& knobs) {
+namespace {
+
+// The ensemble-mean profile of the knobs; with `in_layer` the lattice has its
+// in-layer contacts whether or not the knobs use them.
+WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, bool in_layer) {
+  ca::CaParams p = model.params;
+  p.rule = ca::parse_rule("random");
+  p.lateral_ratio = knobs.lateral_ratio;
+  p.lateral_depth_m = knobs.lateral_depth_R * model.section->hydraulic_radius_m();
+  p.lateral_ratio_surface = knobs.lateral_ratio_surface;
+  p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
+  // Without a mobilisation depth the automaton leaves the surface fraction unused.
+  p.wall_mobilisation_surface = knobs.wall_mobilisation_surface;
   ca::LatticeOptions lo = model.lattice;
   lo.wall = ca::WallMode::smooth;
   lo.mu = std::tan(deg_to_rad(knobs.friction_angle_deg));
   lo.mu_w = std::tan(deg_to_rad(knobs.wall_friction_angle_deg));
-  lo.in_layer_contacts = knobs.lateral_ratio > 0.0;
+  lo.in_layer_contacts = in_layer || p.any_lateral();
   const ca::Lattice lattice(*model.section, lo);
-  ca::CaParams p = model.params;
-  p.rule = ca::parse_rule("random");
-  p.lateral_ratio = knobs.lateral_ratio;
-  p.wall_mobilisation_m = knobs.wall_mobilisation_R * model.section->hydraulic_radius_m();
-  // Without a mobilisation depth the automaton leaves the surface fraction unused.
-  p.wall_mobilisation_surface = knobs.wall_mobilisation_surface;
   ca::EnsembleOptions eo;
   eo.runs = model.runs;
   eo.seed0 = model.seed0;
@@ -126,27 +175,127 @@ WallProfile run_model(const CaModel& model, const Knobs& knobs) {
   return w;
 }
 
+}  // namespace
+
+WallProfile run_model(const CaModel& model, const Knobs& knobs) {
+  return ensemble_profile(model, knobs, false);
+}
+
+// The in-layer push adds to the walls' normal load only (ca::Sweep::lateral:
+// no grain's load, no split, no wall friction changes), in proportion to
+// lambda. So p_h = p_h(0) + lambda(z) g(z) at every layer, g the push of
+// lambda = 1, and two ensembles of the same seeds give the profile of every
+// lambda(z): the ratios are then a least-squares problem, solved exactly for
+// each depth of the ramp in steps of kLateralStepR up to the deepest band.
+Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, const WallProfile& with_one,
+                       const Knobs& at, const Bounds& b, double R_m) {
+  constexpr double kLateralStepR = 0.5;
+  Evaluation e{at, {}};
+  std::vector<double> g(without.z_m.size());
+  for (std::size_t i = 0; i < g.size(); ++i) g[i] = with_one.p_h_Pa[i] - without.p_h_Pa[i];
+  // A row's p_h is its layer's (z = (k + 1) h) averaged with its
+  // neighbours'; lambda is the CA's at the layer's middle (CaParams::lateral_at).
+  const double half_h = without.z_m.empty() ? 0.0 : 0.5 * without.z_m.front();
+  std::vector<std::size_t> bands;  // the target's bands the model reaches
+  std::vector<double> y;
+  for (std::size_t i = 0; i < target.z_m.size(); ++i) {
+    const double h0 = interpolate(without.z_m, without.p_h_Pa, target.z_m[i]);
+    if (!std::isfinite(h0)) continue;
+    bands.push_back(i), y.push_back(target.p_h_Pa[i] - h0);
+  }
+  // lambda(z) = lambda_s r(z) + lambda (1 - r(z)), r = max(0, 1 - z / depth):
+  // at the bands, the interpolated rows of r g and (1 - r) g are the basis.
+  // A ramp replaces none only where it fits better by more than round-off
+  // (of the target's own squares).
+  double best = std::numeric_limits<double>::infinity(), scale = 0.0;
+  for (const std::size_t j : bands) scale += target.p_h_Pa[j] * target.p_h_Pa[j];
+  const double deepest_R =
+      std::min(bands.empty() ? 0.0 : target.z_m[bands.back()] / R_m + kLateralStepR, b.lateral_depth_hi_R);
+  std::vector<double> ru(g.size()), rv(g.size()), u(y.size()), v(y.size());
+  for (int n = 0; n == 0 || n * kLateralStepR <= deepest_R; ++n) {
+    const double depth_m = n * kLateralStepR * R_m;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double z = without.z_m[i] - half_h;
+      const double r = depth_m > 0.0 && z < depth_m ? 1.0 - z / depth_m : 0.0;
+      ru[i] = r * g[i], rv[i] = g[i] - ru[i];
+    }
+    for (std::size_t j = 0; j < bands.size(); ++j) {
+      u[j] = interpolate(without.z_m, ru, target.z_m[bands[j]]);
+      v[j] = interpolate(without.z_m, rv, target.z_m[bands[j]]);
+    }
+    const auto [surface, deep, f] = box_least_squares(u, v, y, b.lateral_lo, b.lateral_hi);
+    if (f < best - 1e-12 * scale) {
+      best = f;
+      e.knobs.lateral_ratio = deep;
+      e.knobs.lateral_depth_R = n > 0 ? n * kLateralStepR : 0.0;
+      e.knobs.lateral_ratio_surface = e.knobs.lateral_depth_R > 0.0 ? surface : deep;
+    }
+  }
+  ca::CaParams lateral;
+  lateral.lateral_ratio = e.knobs.lateral_ratio;
+  lateral.lateral_ratio_surface = e.knobs.lateral_ratio_surface;
+  lateral.lateral_depth_m = e.knobs.lateral_depth_R * R_m;
+  WallProfile model = without;
+  for (std::size_t i = 0; i < model.z_m.size(); ++i)
+    model.p_h_Pa[i] += lateral.lateral_at(model.z_m[i] - half_h) * g[i];
+  model.physical = without.physical && with_one.physical;
+  e.misfit = misfit(target, model);
+  return e;
+}
+
 Calibration calibrate(const CaModel& model, const WallProfile& target, const Bounds& bounds,
                       double resolution_deg) {
-  return calibrate([&](const Knobs& k) { return misfit(target, run_model(model, k)); }, bounds,
-                   resolution_deg);
+  const double R_m = model.section->hydraulic_radius_m();
+  const auto evaluator = [&](const CaModel& m) {
+    return [&, m](const Knobs& k) {
+      Knobs one = k;
+      one.lateral_ratio = 1.0;
+      return fit_lateral(target, ensemble_profile(m, k, true), ensemble_profile(m, one, true), k, bounds,
+                         R_m);
+    };
+  };
+  CaModel screen = model;
+  screen.runs = model.screen_runs;
+  const bool screening = model.screen_runs > 0 && model.screen_runs < model.runs;
+  Calibration c = calibrate(evaluator(model), bounds, resolution_deg,
+                            screening ? Evaluator(evaluator(screen)) : Evaluator{});
+  // The search's misfits are of the affine model (layers' lambda taken at
+  // the rows' mid-depths); the fragment's own is of the automaton that runs it.
+  if (!c.trace.empty()) c.misfit = misfit(target, run_model(model, c.knobs));
+  return c;
 }
 
 // The misfit surface is smooth but, from a finite ensemble, slightly rough:
 // a grid finds the basin, the compass search (the five axis steps, halved
 // when none improves) settles in it without derivatives.
-Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const Bounds& b,
-                      double resolution_deg) {
+Calibration calibrate(const Evaluator& evaluate, const Bounds& b, double resolution_deg,
+                      const Evaluator& screen) {
   Calibration c;
   const auto ax = axes_of(b);
-  auto eval = [&](const Point& x) {
-    const Misfit m = evaluate(knobs_of(x));
-    c.trace.push_back({knobs_of(x), m});
-    if (c.trace.size() == 1 || m.combined < c.misfit.combined) {
-      c.knobs = knobs_of(x);
-      c.misfit = m;
+  // The compass comes back to points it has been at, and the starts share
+  // points; knobs a point does not use (the ramp without wall friction, the
+  // surface fraction without a ramp) make more points one model. Each model
+  // is evaluated once by each evaluator: they are deterministic.
+  // A screening evaluator (a smaller ensemble) only ranks the grid's
+  // points; the fit, its starts included, is made by the full one.
+  std::map<Point, Misfit> seen, screened;
+  bool any = false;
+  auto eval = [&](const Point& x, bool screening = false) {
+    Point key = x;
+    if (key[1] == 0.0) key[2] = 0.0;
+    if (key[2] == 0.0) key[3] = 0.0;
+    auto& cache = screening ? screened : seen;
+    if (const auto hit = cache.find(key); hit != cache.end()) return hit->second.combined;
+    Evaluation e = screening ? screen(knobs_of(x)) : evaluate(knobs_of(x));
+    e.screened = screening;
+    cache[key] = e.misfit;
+    c.trace.push_back(e);
+    if (!screening && (!any || e.misfit.combined < c.misfit.combined)) {
+      c.knobs = e.knobs;
+      c.misfit = e.misfit;
+      any = true;
     }
-    return m.combined;
+    return e.misfit.combined;
   };
   // The grid, every axis at once (odometer order, the last knob fastest).
   std::array<int, kKnobs> i{};
@@ -154,9 +303,7 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
     Point x;
     for (int a = 0; a < kKnobs; ++a)
       x[a] = ax[a].grid == 1 ? ax[a].lo : ax[a].lo + (ax[a].hi - ax[a].lo) * i[a] / (ax[a].grid - 1);
-    // Without a mobilisation depth every surface fraction is the same model.
-    const bool repeat = x[3] == 0.0 && i[4] > 0;
-    if (inside(x, ax) && !repeat) eval(x);
+    if (inside(x, ax)) eval(x, bool(screen));
     more = false;
     for (int a = kKnobs - 1; a >= 0 && !more; --a) {
       if (++i[a] < ax[a].grid)
@@ -185,7 +332,7 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
   double step = step0;
   for (const Evaluation& start : starts) {
     Point here = point_of(start.knobs);
-    double best = start.misfit.combined;
+    double best = start.screened ? eval(here) : start.misfit.combined;
     step = step0;
     while (step >= resolution_deg) {
       const Point from = here;
@@ -206,7 +353,7 @@ Calibration calibrate(const std::function<Misfit(const Knobs&)>& evaluate, const
   c.step_deg = step * 2.0;
   // Without a mobilisation depth the surface fraction is not used: report 0.
   if (!(c.knobs.wall_mobilisation_R > 0.0)) c.knobs.wall_mobilisation_surface = 0.0;
-  c.at_bound = on_edge(point_of(c.knobs), ax, 2.0 * c.step_deg);
+  c.at_bound = on_edge(c.knobs, ax, b, 2.0 * c.step_deg);
   return c;
 }
 

@@ -114,6 +114,7 @@ int run_check(const CommonOptions& opts);
 void check_compare_keys(const io::Config& c);
 struct CalibrateKeys {
   int runs = 32;
+  int screen_runs = 8;
   double resolution_deg = 0.2;
   double band_height_m = 0.0;
 };

@@ -155,7 +155,13 @@ std::string fragment(const io::Config& c, const Reference& ref, const calibrate:
                 "packing_fraction = %.6g\n",
                 fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
                 fit.knobs.wall_mobilisation_R, fit.knobs.wall_mobilisation_surface, ref.packing);
-  return s + buf;
+  s += buf;
+  if (fit.knobs.lateral_depth_R > 0.0) {
+    std::snprintf(buf, sizeof buf, "lateral_depth = %.4f\nlateral_ratio_surface = %.4f\n",
+                  fit.knobs.lateral_depth_R, fit.knobs.lateral_ratio_surface);
+    s += buf;
+  }
+  return s;
 }
 
 }  // namespace
@@ -165,6 +171,10 @@ CalibrateKeys read_calibrate_keys(const io::Config& c) {
   k.runs = io::read_int(c.raw, "calibrate.runs", 32);
   if (k.runs < 2 || k.runs > 100000)
     throw InputError(io::describe(c.raw, "calibrate.runs") + ": must be in [2, 1e5]");
+  k.screen_runs = io::read_int(c.raw, "calibrate.screen_runs", std::min(8, k.runs));
+  if (k.screen_runs < 2 || k.screen_runs > k.runs)
+    throw InputError(io::describe(c.raw, "calibrate.screen_runs") +
+                     ": must be in [2, calibrate.runs = " + std::to_string(k.runs) + "]");
   k.resolution_deg = io::read_double(c.raw, "calibrate.resolution", 0.2);
   if (!(k.resolution_deg >= 1e-3 && k.resolution_deg <= 5.0))
     throw InputError(io::describe(c.raw, "calibrate.resolution") + ": must be in [0.001, 5] degrees");
@@ -182,7 +192,8 @@ namespace {
 // The CA the calibration fits: the random rule on the smooth wall, filled to
 // the DEM's height and carrying the DEM bed's weight.
 calibrate::CaModel ca_model(const CommonOptions& opts, const io::Config& c, const io::CaSetup& setup,
-                            const Reference& ref, int runs) {
+                            const Reference& ref, const CalibrateKeys& keys) {
+  const int runs = keys.runs;
   calibrate::CaModel model;
   model.section = &c.silo.section;
   model.lattice = setup.lattice;
@@ -200,6 +211,7 @@ calibrate::CaModel ca_model(const CommonOptions& opts, const io::Config& c, cons
   const ca::Lattice probe(c.silo.section, setup.lattice);
   model.params.grain_weight_N *= ref.packing / io::lattice_packing(probe);
   model.runs = runs;
+  model.screen_runs = keys.screen_runs;
   model.seed0 = opts.seed.value_or(1);
   return model;
 }
@@ -213,6 +225,8 @@ void add_fit(nlohmann::json& s, const calibrate::Calibration& fit, const Referen
                 {"lateral_ratio", fit.knobs.lateral_ratio},
                 {"wall_mobilisation_R", fit.knobs.wall_mobilisation_R},
                 {"wall_mobilisation_surface", fit.knobs.wall_mobilisation_surface},
+                {"lateral_depth_R", fit.knobs.lateral_depth_R},
+                {"lateral_ratio_surface", fit.knobs.lateral_ratio_surface},
                 {"packing_fraction", ref.packing},
                 {"resolution_deg", fit.step_deg}};
   s["misfit"] = {
@@ -223,28 +237,35 @@ void add_fit(nlohmann::json& s, const calibrate::Calibration& fit, const Referen
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& e : fit.trace)
     trace.push_back({e.knobs.friction_angle_deg, e.knobs.wall_friction_angle_deg, e.knobs.lateral_ratio,
-                     e.knobs.wall_mobilisation_R, e.knobs.wall_mobilisation_surface, e.misfit.combined});
+                     e.knobs.wall_mobilisation_R, e.knobs.wall_mobilisation_surface, e.knobs.lateral_depth_R,
+                     e.knobs.lateral_ratio_surface, e.misfit.combined,
+                     e.screened ? model.screen_runs : model.runs});
   s["trace"] = {{"columns",
                  {"friction_angle_deg", "wall_friction_angle_deg", "lateral_ratio", "wall_mobilisation_R",
-                  "wall_mobilisation_surface", "misfit"}},
+                  "wall_mobilisation_surface", "lateral_depth_R", "lateral_ratio_surface", "misfit", "runs"}},
                 {"rows", trace}};
-  s["ca"] = {{"rule", "random"},
-             {"wall", "smooth"},
-             {"runs", model.runs},
-             {"seed0", model.seed0},
-             {"layers", model.params.layers}};
+  s["ca"] = {{"rule", "random"},     {"wall", "smooth"},
+             {"runs", model.runs},   {"screen_runs", model.screen_runs},
+             {"seed0", model.seed0}, {"layers", model.params.layers}};
 }
 
 void print_calibration(const CommonOptions& opts, const calibrate::Calibration& fit, const nlohmann::json& s,
                        const Reference& ref, double fit_s, int runs, bool valid) {
-  std::printf("calibrate: %zu evaluations in %.3g s (CA ensembles of %d runs)\n", fit.trace.size(), fit_s,
-              runs);
+  const auto screened =
+      std::count_if(fit.trace.begin(), fit.trace.end(), [](const auto& e) { return e.screened; });
+  std::printf(
+      "calibrate: %zu evaluations in %.3g s (CA ensembles of %d runs; %zu of them grid points ranked by "
+      "%d)\n",
+      fit.trace.size(), fit_s, runs, std::size_t(screened),
+      screened > 0 ? int(s["ca"]["screen_runs"]) : runs);
   if (valid)
     std::printf(
-        "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f, "
-        "wall_mobilisation %.2f A/U from %.3f at the surface, packing %.4f\n",
+        "calibrated CA: friction_angle %.2f deg, wall_friction_angle %.2f deg, lateral_ratio %.3f (from "
+        "%.3f at the surface over %.1f A/U), wall_mobilisation %.2f A/U from %.3f at the surface, packing "
+        "%.4f\n",
         fit.knobs.friction_angle_deg, fit.knobs.wall_friction_angle_deg, fit.knobs.lateral_ratio,
-        fit.knobs.wall_mobilisation_R, fit.knobs.wall_mobilisation_surface, ref.packing);
+        fit.knobs.lateral_ratio_surface, fit.knobs.lateral_depth_R, fit.knobs.wall_mobilisation_R,
+        fit.knobs.wall_mobilisation_surface, ref.packing);
   std::printf(
       "misfit against the DEM (p_h / p_w): calibrated CA %.3f / %.3f, Janssen %.3f / %.3f, EN 1991-4 "
       "%.3f / %.3f\n",
@@ -282,7 +303,7 @@ io::Validity calibrate_files(const CommonOptions& opts, const io::Config& c) {
     return validity;
   }
 
-  const calibrate::CaModel model = ca_model(opts, c, setup, ref, keys.runs);
+  const calibrate::CaModel model = ca_model(opts, c, setup, ref, keys);
   const auto t_fit = Clock::now();
   const calibrate::Calibration fit =
       calibrate::calibrate(model, ref.wall, calibrate::Bounds{}, keys.resolution_deg);

@@ -76,13 +76,24 @@ CaSetup read_ca_setup(const Config& c, const char* default_rule) {
   if (!(s.params.lateral_ratio >= 0.0 && s.params.lateral_ratio <= 3.0))
     throw InputError(describe(raw, "ca.lateral_ratio") +
                      ": must be in [0, 3] (sigma_h / sigma_v of the in-layer contacts)");
-  if (s.params.lateral_ratio > 0.0 && s.params.surface == ca::Surface::heap)
-    throw InputError(describe(raw, "ca.lateral_ratio") +
+  const double lateral_R = read_double(raw, "ca.lateral_depth", 0.0);
+  if (!(lateral_R >= 0.0 && lateral_R <= 100.0))
+    throw InputError(describe(raw, "ca.lateral_depth") + ": must be in [0, 100] (depths in A/U)");
+  s.params.lateral_depth_m = lateral_R * c.silo.section.hydraulic_radius_m();
+  s.params.lateral_ratio_surface = read_double(raw, "ca.lateral_ratio_surface", s.params.lateral_ratio);
+  if (!(s.params.lateral_ratio_surface >= 0.0 && s.params.lateral_ratio_surface <= 3.0))
+    throw InputError(describe(raw, "ca.lateral_ratio_surface") + ": must be in [0, 3] (sigma_h / sigma_v)");
+  if (has_key(raw, "ca.lateral_ratio_surface") && !(lateral_R > 0.0))
+    throw InputError(describe(raw, "ca.lateral_ratio_surface") +
+                     ": needs ca.lateral_depth > 0 (the depth over which it runs to ca.lateral_ratio)");
+  const char* lateral_key = s.params.lateral_ratio > 0.0 ? "ca.lateral_ratio" : "ca.lateral_ratio_surface";
+  if (s.params.any_lateral() && s.params.surface == ca::Surface::heap)
+    throw InputError(describe(raw, lateral_key) +
                      ": not with ca.surface = heap (the lateral stress near a free slope is not the bed's)");
-  if (s.params.lateral_ratio > 0.0 && ca::info(s.params.rule).scalar)
-    throw InputError(describe(raw, "ca.lateral_ratio") + ": ca.rule = " + ca::to_string(s.params.rule) +
+  if (s.params.any_lateral() && ca::info(s.params.rule).scalar)
+    throw InputError(describe(raw, lateral_key) + ": ca.rule = " + ca::to_string(s.params.rule) +
                      " is scalar, it carries vertical loads only");
-  s.lattice.in_layer_contacts = s.params.lateral_ratio > 0.0;
+  s.lattice.in_layer_contacts = s.params.any_lateral();
   const double mobilisation_R = read_double(raw, "ca.wall_mobilisation", 0.0);
   if (!(mobilisation_R >= 0.0 && mobilisation_R <= 100.0))
     throw InputError(describe(raw, "ca.wall_mobilisation") + ": must be in [0, 100] (depths in A/U)");

@@ -46,6 +46,8 @@ nlohmann::json common_summary(const char* command, const CaInputs& in, const Ref
              {"lattice_mu", st.lattice.mu},
              {"lattice_mu_w", st.lattice.mu_w},
              {"lateral_ratio", st.params.lateral_ratio},
+             {"lateral_depth_m", st.params.lateral_depth_m},
+             {"lateral_ratio_surface", st.params.lateral_ratio_surface},
              {"wall_mobilisation_m", st.params.wall_mobilisation_m},
              {"wall_mobilisation_surface", st.params.wall_mobilisation_surface},
              {"layers", st.params.layers},

@@ -60,6 +60,10 @@ const std::vector<KeyInfo>& known_keys() {
       {"ca.lateral_ratio",
        "horizontal / vertical stress of the lattice's in-layer contacts, which push grains apart (default 0: "
        "none)"},
+      {"ca.lateral_depth",
+       "the depth, in A/U, over which the lateral ratio runs from ca.lateral_ratio_surface to "
+       "ca.lateral_ratio (default 0: ca.lateral_ratio at every depth)"},
+      {"ca.lateral_ratio_surface", "the lateral ratio at the surface, with ca.lateral_depth > 0"},
       {"ca.wall_mobilisation",
        "smooth wall: the depth, in A/U, over which its friction limit grows from 0 to tan(phi_w) (default 0: "
        "full)"},
@@ -81,6 +85,9 @@ const std::vector<KeyInfo>& known_keys() {
       {"compare.ensemble_runs", "runs of the comparison's ensemble (default 32)"},
       {"calibrate.dem_run", "directory of an earlier silo dem run of this silo (default: run the DEM now)"},
       {"calibrate.runs", "runs in each CA ensemble the calibration evaluates (default 32)"},
+      {"calibrate.screen_runs",
+       "runs of the ensembles that rank the search's first grid (default 8; the fit itself runs "
+       "calibrate.runs)"},
       {"calibrate.resolution",
        "the fitted angles' resolution (deg, default 0.2: the 32-run misfit is rough at ~1 deg)"},
       {"calibrate.band_height",

@@ -70,6 +70,45 @@ TEST(BedStress, LateralRatioOnlyAddsTheWallsNormalPush) {
   }
 }
 
+// A lateral ratio that runs from the surface to a depth (CaParams::
+// lateral_depth_m): each layer's push is that of the layer's own lambda,
+// taken mid-layer, and nothing else changes. Below the ramp, the uniform
+// ratio's push bit for bit.
+TEST(BedStress, ARampOfTheLateralRatioPushesWithEachLayersOwnRatio) {
+  const auto square = geometry::make_square(0.2);
+  const Lattice lat(square, bed(WallMode::smooth, true));
+  CaRunOptions ro;
+  ro.seed = 3;
+  ro.keep_floor = true;
+  const CaResult a = run_ca(lat, params(parse_rule("random"), 90), ro);
+  const CaResult u = run_ca(lat, params(parse_rule("random"), 90, 0.1), ro);
+  CaParams p = params(parse_rule("random"), 90, 0.1);
+  p.lateral_ratio_surface = 0.6;
+  p.lateral_depth_m = 40 * lat.h();
+  EXPECT_TRUE(p.any_lateral());
+  const CaResult r = run_ca(lat, p, ro);
+  EXPECT_EQ(r.floor_N, a.floor_N);
+  EXPECT_EQ(r.wall_vertical_N, a.wall_vertical_N);
+  EXPECT_LT(std::abs(r.balance_residual()), 1e-12);
+  for (std::size_t k = 0; k < r.layers.size(); ++k) {
+    const auto& l = r.layers[k];
+    const double mid = double(k) + 0.5;
+    const double lambda = k < 40 ? 0.6 + (0.1 - 0.6) * mid / 40.0 : 0.1;
+    EXPECT_DOUBLE_EQ(p.lateral_at(mid * lat.h()), lambda) << k;
+    const double c = lambda * l.vertical_load_N / double(l.sites) * lat.h() / (1.5 * lat.d());
+    EXPECT_NEAR(l.wall_normal_N - a.layers[k].wall_normal_N, c * lat.phase(int(k % 3)).wall_push_total,
+                1e-12 * l.vertical_load_N)
+        << k;
+    if (k >= 40) {
+      EXPECT_EQ(l.wall_normal_N, u.layers[k].wall_normal_N) << k;
+    }
+  }
+  // A ramp from 0 to 0 is no lateral stress at all.
+  CaParams none = params(parse_rule("random"), 10);
+  none.lateral_depth_m = 1.0;
+  EXPECT_FALSE(none.any_lateral());
+}
+
 // Without walls the lattice has no open side: the in-layer contacts push
 // every grain evenly, and the results are the plain automaton's bit for bit.
 // On a section with walls a ratio of 0 leaves them out entirely.

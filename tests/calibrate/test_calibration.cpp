@@ -33,21 +33,69 @@ TEST(Misfit, IsTheRmsRelativeToTheTargetsMaximum) {
 // An evaluator with a known optimum: the search finds it to its resolution.
 TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
   auto bowl = [](const Knobs& k) {
-    Misfit m;
-    m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0 + std::abs(k.lateral_ratio - 0.42);
+    Evaluation e{k, {}};
+    e.knobs.lateral_ratio = 0.42;  // as an evaluator solves the lateral knobs
+    Misfit& m = e.misfit;
+    m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0 + std::abs(k.wall_mobilisation_R - 7.7) / 100.0;
     m.p_w = std::abs(k.wall_friction_angle_deg - 12.6) / 50.0;
     m.combined = std::sqrt(0.5 * (m.p_h * m.p_h + m.p_w * m.p_w));
-    return m;
+    return e;
   };
   const Calibration c = calibrate(bowl, Bounds{}, 0.01);
   EXPECT_NEAR(c.knobs.friction_angle_deg, 37.3, 0.02);
   EXPECT_NEAR(c.knobs.wall_friction_angle_deg, 12.6, 0.02);
-  EXPECT_NEAR(c.knobs.lateral_ratio, 0.42, 0.0005);
+  EXPECT_NEAR(c.knobs.wall_mobilisation_R, 7.7, 0.01);
+  EXPECT_EQ(c.knobs.lateral_ratio, 0.42);
   EXPECT_FALSE(c.at_bound);
   // The same inputs, the same answer.
   const Calibration again = calibrate(bowl, Bounds{}, 0.01);
   EXPECT_EQ(again.knobs.friction_angle_deg, c.knobs.friction_angle_deg);
   EXPECT_EQ(again.trace.size(), c.trace.size());
+}
+
+// p_h is affine in lambda, so the lateral knobs of a point are solved, not
+// searched: a target made of a base profile and a known ramp of lambda over
+// the push g is recovered exactly when the ramp's depth is on the solver's
+// 0.5 A/U steps, and without a ramp when there is none. p_w is the base's.
+TEST(FitLateral, RecoversTheRampATargetWasMadeWith) {
+  const double R_m = 0.025, h = 0.004;
+  WallProfile without, with_one;
+  for (int k = 0; k < 90; ++k) {
+    const double z = (k + 1) * h;
+    without.z_m.push_back(z);
+    without.p_h_Pa.push_back(300.0 * (1.0 - std::exp(-z / 0.1)));
+    without.p_w_Pa.push_back(60.0 * (1.0 - std::exp(-z / 0.1)));
+  }
+  with_one = without;
+  for (std::size_t i = 0; i < with_one.z_m.size(); ++i)
+    with_one.p_h_Pa[i] += 900.0 * (1.0 - std::exp(-with_one.z_m[i] / 0.12));
+  ca::CaParams truth;
+  truth.lateral_ratio = 0.08, truth.lateral_ratio_surface = 0.55, truth.lateral_depth_m = 6.5 * R_m;
+  for (const bool ramp : {true, false}) {
+    if (!ramp) truth.lateral_depth_m = 0.0;
+    WallProfile target = without;
+    for (std::size_t i = 0; i < target.z_m.size(); ++i)
+      target.p_h_Pa[i] +=
+          truth.lateral_at(target.z_m[i] - 0.5 * h) * (with_one.p_h_Pa[i] - without.p_h_Pa[i]);
+    const Evaluation e = fit_lateral(target, without, with_one, Knobs{}, Bounds{}, R_m);
+    EXPECT_NEAR(e.knobs.lateral_ratio, 0.08, 1e-9) << ramp;
+    EXPECT_NEAR(e.misfit.p_h, 0.0, 1e-12) << ramp;
+    EXPECT_NEAR(e.misfit.p_w, 0.0, 1e-15) << ramp;
+    if (ramp) {
+      EXPECT_NEAR(e.knobs.lateral_ratio_surface, 0.55, 1e-9);
+      EXPECT_EQ(e.knobs.lateral_depth_R, 6.5);
+    } else {
+      EXPECT_EQ(e.knobs.lateral_depth_R, 0.0);
+      EXPECT_EQ(e.knobs.lateral_ratio_surface, e.knobs.lateral_ratio);
+    }
+  }
+  // Held inside its bounds: a target asking for more than lateral_hi gets it.
+  WallProfile high = without;
+  for (std::size_t i = 0; i < high.z_m.size(); ++i)
+    high.p_h_Pa[i] += 2.0 * (with_one.p_h_Pa[i] - without.p_h_Pa[i]);
+  const Evaluation e = fit_lateral(high, without, with_one, Knobs{}, Bounds{}, R_m);
+  EXPECT_EQ(e.knobs.lateral_ratio, Bounds{}.lateral_hi);
+  EXPECT_GT(e.misfit.p_h, 0.1);
 }
 
 // Targets made with known knobs (the ensemble of the same seeds, so the
@@ -77,6 +125,7 @@ Calibration recover(bool pin_angles) {
   if (pin_angles) {
     b.friction_lo_deg = b.friction_hi_deg = kTruth.friction_angle_deg;
     b.wall_lo_deg = b.wall_hi_deg = kTruth.wall_friction_angle_deg;
+    b.lateral_depth_hi_R = 0.0;  // the truth's ratio is uniform; a ramp trades with the wall's top
   } else {
     b.lateral_lo = b.lateral_hi = kTruth.lateral_ratio;
     b.mobilisation_lo_R = b.mobilisation_hi_R = kTruth.wall_mobilisation_R;

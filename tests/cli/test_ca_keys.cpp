@@ -77,7 +77,15 @@ TEST(CaKeys, BadValuesExitTwoNamingTheKey) {
            {"ca.wall_mobilisation_surface=-0.5",
             "ca.wall_mobilisation_surface = -0.5 (--set): needs ca.wall_mobilisation > 0"},
            {"ca.wall_mobilisation_surface=1.5",
-            "ca.wall_mobilisation_surface = 1.5 (--set): must be in [-1, 1]"}}) {
+            "ca.wall_mobilisation_surface = 1.5 (--set): must be in [-1, 1]"},
+           {"ca.lateral_ratio_surface=0.4",
+            "ca.lateral_ratio_surface = 0.4 (--set): needs ca.lateral_depth > 0"},
+           {"ca.lateral_depth=-2", "ca.lateral_depth = -2 (--set): must be in [0, 100]"},
+           {"ca.lateral_depth=4 --set ca.lateral_ratio_surface=7",
+            "ca.lateral_ratio_surface = 7 (--set): must be in [0, 3]"},
+           // a free slope's lateral stress is not the bed's
+           {"ca.surface=heap --set ca.lateral_depth=4 --set ca.lateral_ratio_surface=0.5",
+            "ca.lateral_ratio_surface = 0.5 (--set): not with ca.surface = heap"}}) {
     const auto cfg = write_config("ca_keys_bad.ini", kSquare);
     const auto r = run_silo(
         "ca --config " + cfg.string() + " --out " + scratch_dir("ca_keys_bad").string() + " --set " + set,

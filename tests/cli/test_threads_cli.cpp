@@ -178,8 +178,10 @@ TEST(Threads, CalibrateWritesTheSameFilesOn1To3Threads) {
                             {"invalid_reasons", nlohmann::json::array()}};
   std::ofstream(dem / "dem_summary.json") << s.dump(2);
   expect_same_files_on_1_2_3_threads(
-      "thr_calibrate", "calibrate --seed 1 --config " + cfg.string() + " --set calibrate.dem_run=" +
-                           dem.string() + " --set calibrate.runs=4 --set calibrate.resolution=1");
+      "thr_calibrate",
+      "calibrate --seed 1 --config " + cfg.string() + " --set calibrate.dem_run=" + dem.string() +
+          " --set calibrate.runs=4 --set calibrate.resolution=1",
+      {0, 3});  // 4-run ensembles may put the best knobs on the box's edge: exit 3, the same files
 }
 
 // The element tests' box on the team (600 grains, past dem::kParallelMin):

@@ -34,6 +34,21 @@ struct CaParams {
   // the vertical (automaton.cpp, Sweep::lateral); 0 leaves them out, as
   // the seed's automaton does. Needs LatticeOptions::in_layer_contacts.
   double lateral_ratio = 0.0;
+  // ca.lateral_depth (x A/U) and ca.lateral_ratio_surface: lambda runs
+  // linearly from lateral_ratio_surface at the surface to lateral_ratio at
+  // this depth (m), and is lateral_ratio below it. A rain's impact compacts
+  // the top of a bed, which then pushes out harder than the bed below
+  // (docs/calibration.md). 0: lateral_ratio at every depth.
+  double lateral_depth_m = 0.0;
+  double lateral_ratio_surface = 0.0;
+  // lambda of layer k, whose contact plane is at (k + 1) h, taken mid-layer
+  double lateral_at(double z_m) const {
+    if (!(lateral_depth_m > 0.0) || z_m >= lateral_depth_m) return lateral_ratio;
+    return lateral_ratio_surface + (lateral_ratio - lateral_ratio_surface) * (z_m / lateral_depth_m);
+  }
+  bool any_lateral() const {
+    return lateral_ratio > 0.0 || (lateral_depth_m > 0.0 && lateral_ratio_surface > 0.0);
+  }
   // ca.wall_mobilisation (x A/U): the smooth wall's friction limit grows
   // linearly from 0 at the surface to tan(phi_w) at this depth (m), as the
   // settlement that mobilises it grows with the load above; 0: the full
