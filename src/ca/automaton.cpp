@@ -16,7 +16,8 @@ CaLayerResult Sweep::layer(int k) {
   next_cells_ = lat_.phase((k + 1) % 3).cells;
   next_zeroed_ = 0;
   std::visit([&]<class R>(R) { sweep_sites<R>(k, ph, sums); }, rule_);
-  if (par_.any_lateral()) lateral(ph, sums, par_.lateral_at((k + 0.5) * lat_.h()));
+  if (par_.any_lateral()) sums.wall_normal += bed_push(ph, sums, par_.lateral_at((k + 0.5) * lat_.h()));
+  const double lateral_unit_N = ph.has_in_layer ? bed_push(ph, sums, 1.0) : 0.0;
   std::swap(cur_, nxt_);
   counters_.site_updates += sums.sites;
   CaLayerResult out;
@@ -26,6 +27,7 @@ CaLayerResult Sweep::layer(int k) {
   out.wall_vertical_N = sums.wall_vertical;
   out.weight_N = sums.weight;
   out.sites = sums.sites;
+  out.lateral_unit_N = lateral_unit_N;
   return out;
 }
 
@@ -54,10 +56,10 @@ void Sweep::sweep_sites(int k, const Phase& ph, LayerSums& sums) {
 // takes c per missing neighbour, along its normal (Phase::wall_push_total).
 // Over a closed section the pushes sum to zero horizontally. The layer's
 // mean, not each grain's own load, sets c, as a lateral stress of the bed.
-void Sweep::lateral(const Phase& ph, LayerSums& sums, double lambda) const {
-  if (sums.sites == 0 || !(sums.vertical > 0.0)) return;
+double Sweep::bed_push(const Phase& ph, const LayerSums& sums, double lambda) const {
+  if (sums.sites == 0 || !(sums.vertical > 0.0)) return 0.0;
   const double c = lambda * (sums.vertical / double(sums.sites)) * lat_.h() / (1.5 * lat_.d());
-  sums.wall_normal += c * ph.wall_push_total;
+  return c * ph.wall_push_total;
 }
 
 template <class R>

@@ -127,6 +127,33 @@ void RunningStats::add(double x) {
 
 double RunningStats::stddev() const { return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_ - 1)) : 0.0; }
 
+namespace {
+
+// The wall grains a layer touches depend on its ABC phase, so the wall load
+// of single layers oscillates with period 3; the pressure is the mean over
+// the stacking period centred on the layer (shifted inward at the top and
+// the bottom).
+double stacking_mean(const std::vector<double>& per_layer, std::size_t k) {
+  const std::size_t L = per_layer.size();
+  const std::size_t lo = L < 3 ? 0 : std::min(k == 0 ? 0 : k - 1, L - 3);
+  const std::size_t hi = std::min(L, lo + 3);
+  double mean = 0.0;
+  for (std::size_t m = lo; m < hi; ++m) mean += per_layer[m] / static_cast<double>(hi - lo);
+  return mean;
+}
+
+}  // namespace
+
+std::vector<double> lateral_unit_profile(const Lattice& lattice, const CaResult& result) {
+  const double wall_area = lattice.perimeter_m() * lattice.h();
+  std::vector<double> unit(result.layers.size(), 0.0);
+  for (std::size_t k = 0; k < unit.size() && wall_area > 0.0; ++k)
+    unit[k] = result.layers[k].lateral_unit_N / wall_area;
+  std::vector<double> rows(unit.size());
+  for (std::size_t k = 0; k < unit.size(); ++k) rows[k] = stacking_mean(unit, k);
+  return rows;
+}
+
 LayerProfile ca_profile(const Lattice& lattice, const CaResult& result) {
   LayerProfile prof;
   const double wall_area = lattice.perimeter_m() * lattice.h();
@@ -143,16 +170,8 @@ LayerProfile ca_profile(const Lattice& lattice, const CaResult& result) {
     row.layer = static_cast<int>(k);
     row.z_m = l.z_m;
     row.p_v_Pa = l.vertical_load_N / lattice.area_m2();
-    // The wall grains a layer touches depend on its ABC phase, so the wall
-    // load of single layers oscillates with period 3; the pressure is the
-    // mean over the stacking period centred on the layer (shifted inward at
-    // the top and the bottom).
-    const std::size_t lo = L < 3 ? 0 : std::min(k == 0 ? 0 : k - 1, L - 3);
-    const std::size_t hi = std::min(L, lo + 3);
-    for (std::size_t m = lo; m < hi; ++m) {
-      row.p_h_Pa += ph[m] / static_cast<double>(hi - lo);
-      row.p_w_Pa += pw[m] / static_cast<double>(hi - lo);
-    }
+    row.p_h_Pa = stacking_mean(ph, k);
+    row.p_w_Pa = stacking_mean(pw, k);
     prof.rows.push_back(row);
   }
   prof.add_column("p_h_layer_Pa", ph);
@@ -186,27 +205,28 @@ std::string quantile_method(const EnsembleOptions& options) {
 namespace {
 
 // One run as the merge needs it, and as a team's ranks send it: its
-// counters, |balance residual| and per layer z, p_v, p_h, p_w.
+// counters, |balance residual| and per layer z, p_v, p_h, p_w (and, with
+// EnsembleOptions::lateral_unit, the push per unit lambda).
 struct RunPieces {
   CaCounters counters;
   double balance = 0.0;
-  std::vector<double> layer;  // 4 per layer: z, p_v, p_h, p_w
+  std::vector<double> layer;  // `per` per layer: z, p_v, p_h, p_w[, lateral unit]
 
-  static std::size_t packed_bytes(std::size_t layers) {
-    return sizeof(CaCounters) + sizeof(double) * (1 + 4 * layers);
+  static std::size_t packed_bytes(std::size_t values) {
+    return sizeof(CaCounters) + sizeof(double) * (1 + values);
   }
   void pack(std::vector<char>& out) const {
     const std::size_t at = out.size();
-    out.resize(at + packed_bytes(layer.size() / 4));
+    out.resize(at + packed_bytes(layer.size()));
     char* c = out.data() + at;
     std::memcpy(c, &counters, sizeof counters);
     std::memcpy(c + sizeof counters, &balance, sizeof balance);
     std::memcpy(c + sizeof counters + sizeof balance, layer.data(), sizeof(double) * layer.size());
   }
-  void unpack(const char* c, std::size_t layers) {
+  void unpack(const char* c, std::size_t values) {
     std::memcpy(&counters, c, sizeof counters);
     std::memcpy(&balance, c + sizeof counters, sizeof balance);
-    layer.resize(4 * layers);
+    layer.resize(values);
     std::memcpy(layer.data(), c + sizeof counters + sizeof balance, sizeof(double) * layer.size());
   }
 };
@@ -228,6 +248,7 @@ void add_counters(CaCounters& sum, const CaCounters& c) {
 
 EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, const EnsembleOptions& options) {
   const std::size_t L = static_cast<std::size_t>(params.layers);
+  const std::size_t per = options.lateral_unit ? 5 : 4;
   const EnsembleTeam& team = options.team;
   if (team.ranks < 1 || team.rank < 0 || team.rank >= team.ranks || (team.ranks > 1 && !team.gather))
     throw std::invalid_argument("run_ensemble: a team needs 0 <= rank < ranks and a gather");
@@ -241,15 +262,16 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
       quantity.emplace_back(options.quantiles, options.exact_runs, options.runs);
   }
   EnsembleResult out;
-  std::vector<double> z(L, 0.0);
+  std::vector<double> z(L, 0.0), unit_sum(options.lateral_unit ? L : 0, 0.0);
   const int batch = std::max(1, 4 * options.threads);
   std::vector<RunPieces> slot(static_cast<std::size_t>(batch));
   RunPieces received;  // one run of a team's round, on rank 0
   std::vector<char> packed;
   const auto merge = [&](const RunPieces& r) {
     for (std::size_t k = 0; k < L; ++k) {
-      z[k] = r.layer[4 * k];
-      for (int q = 0; q < 3; ++q) stats[std::size_t(q)][k].add(r.layer[4 * k + 1 + std::size_t(q)]);
+      z[k] = r.layer[per * k];
+      for (int q = 0; q < 3; ++q) stats[std::size_t(q)][k].add(r.layer[per * k + 1 + std::size_t(q)]);
+      if (per == 5) unit_sum[k] += r.layer[per * k + 4];
     }
     add_counters(out.counters, r.counters);
     out.max_balance_residual = std::max(out.max_balance_residual, r.balance);
@@ -268,13 +290,15 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
       RunPieces& piece = slot[std::size_t(b)];
       piece.counters = r.counters;
       piece.balance = std::abs(r.balance_residual());
-      piece.layer.resize(4 * L);
+      piece.layer.resize(per * L);
+      const std::vector<double> unit = per == 5 ? lateral_unit_profile(lattice, r) : std::vector<double>{};
       for (std::size_t k = 0; k < L; ++k) {
         const LayerRow& row = prof.rows[k];
-        piece.layer[4 * k] = row.z_m;
-        piece.layer[4 * k + 1] = row.p_v_Pa;
-        piece.layer[4 * k + 2] = row.p_h_Pa;
-        piece.layer[4 * k + 3] = row.p_w_Pa;
+        piece.layer[per * k] = row.z_m;
+        piece.layer[per * k + 1] = row.p_v_Pa;
+        piece.layer[per * k + 2] = row.p_h_Pa;
+        piece.layer[per * k + 3] = row.p_w_Pa;
+        if (per == 5) piece.layer[per * k + 4] = unit[k];
       }
     }
     if (team.ranks == 1) {
@@ -284,12 +308,12 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
       for (int b = 0; b < n; ++b) slot[std::size_t(b)].pack(packed);
       const std::vector<char> all = team.gather(packed);
       if (merges) {
-        const std::size_t bytes = RunPieces::packed_bytes(L);
+        const std::size_t bytes = RunPieces::packed_bytes(per * L);
         if (all.size() != bytes * std::size_t(round))
           throw std::runtime_error("run_ensemble: a rank sent " + std::to_string(all.size()) +
                                    " bytes for a round of " + std::to_string(round) + " runs");
         for (int b = 0; b < round; ++b) {
-          received.unpack(all.data() + bytes * std::size_t(b), L);
+          received.unpack(all.data() + bytes * std::size_t(b), per * L);
           merge(received);
         }
       }
@@ -297,6 +321,7 @@ EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, cons
     if (options.progress && merges) options.progress(first + round);
   }
   if (!merges) return out;
+  for (const double s : unit_sum) out.lateral_unit_Pa.push_back(s / options.runs);
   for (std::size_t k = 0; k < L; ++k)
     out.profile.rows.push_back(
         {static_cast<int>(k), z[k], stats[0][k].mean(), stats[1][k].mean(), stats[2][k].mean()});

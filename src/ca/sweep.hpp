@@ -120,9 +120,9 @@ class Sweep {
   template <class R>
   void sweep_runs(int k, const Phase& ph, LayerSums& sums);
 
-  // ca.lateral_ratio: the layer's in-layer contacts' push on the walls
-  // (automaton.cpp).
-  void lateral(const Phase& ph, LayerSums& sums, double lambda) const;
+  // ca.lateral_ratio: the layer's in-layer contacts' push on the walls at
+  // ratio lambda (automaton.cpp).
+  double bed_push(const Phase& ph, const LayerSums& sums, double lambda) const;
 
   // Interior sites, `normal`: per run, the frictionless shares of every site
   // (one vectorised loop, TripodKernel::frictionless_run), then the forces

@@ -143,9 +143,10 @@ Misfit misfit(const WallProfile& target, const WallProfile& model) {
 
 namespace {
 
-// The ensemble-mean profile of the knobs; with `in_layer` the lattice has its
-// in-layer contacts whether or not the knobs use them.
-WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, bool in_layer) {
+// The ensemble-mean profile of the knobs; with `unit` the lattice has its
+// in-layer contacts whether or not the knobs use them, and *unit receives
+// their push per unit lambda.
+WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, std::vector<double>* unit = nullptr) {
   ca::CaParams p = model.params;
   p.rule = ca::parse_rule("random");
   p.lateral_ratio = knobs.lateral_ratio;
@@ -158,13 +159,15 @@ WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, bool in_l
   lo.wall = ca::WallMode::smooth;
   lo.mu = std::tan(deg_to_rad(knobs.friction_angle_deg));
   lo.mu_w = std::tan(deg_to_rad(knobs.wall_friction_angle_deg));
-  lo.in_layer_contacts = in_layer || p.any_lateral();
+  lo.in_layer_contacts = unit != nullptr || p.any_lateral();
   const ca::Lattice lattice(*model.section, lo);
   ca::EnsembleOptions eo;
   eo.runs = model.runs;
   eo.seed0 = model.seed0;
   eo.threads = model.threads;
+  eo.lateral_unit = unit != nullptr;
   const ca::EnsembleResult r = ca::run_ensemble(lattice, p, eo);
+  if (unit) *unit = r.lateral_unit_Pa;
   WallProfile w;
   w.physical = r.counters.unphysical_layers == 0;
   for (const auto& row : r.profile.rows) {
@@ -177,22 +180,18 @@ WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, bool in_l
 
 }  // namespace
 
-WallProfile run_model(const CaModel& model, const Knobs& knobs) {
-  return ensemble_profile(model, knobs, false);
-}
+WallProfile run_model(const CaModel& model, const Knobs& knobs) { return ensemble_profile(model, knobs); }
 
 // The in-layer push adds to the walls' normal load only (ca::Sweep::lateral:
 // no grain's load, no split, no wall friction changes), in proportion to
 // lambda. So p_h = p_h(0) + lambda(z) g(z) at every layer, g the push of
-// lambda = 1, and two ensembles of the same seeds give the profile of every
-// lambda(z): the ratios are then a least-squares problem, solved exactly for
-// each depth of the ramp in steps of kLateralStepR up to the deepest band.
-Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, const WallProfile& with_one,
+// lambda = 1, and one ensemble gives the profile of every lambda(z): the
+// ratios are then a least-squares problem, solved exactly for each depth of
+// the ramp in steps of kLateralStepR up to the deepest band.
+Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, const std::vector<double>& g,
                        const Knobs& at, const Bounds& b, double R_m) {
   constexpr double kLateralStepR = 0.5;
   Evaluation e{at, {}};
-  std::vector<double> g(without.z_m.size());
-  for (std::size_t i = 0; i < g.size(); ++i) g[i] = with_one.p_h_Pa[i] - without.p_h_Pa[i];
   // A row's p_h is its layer's (z = (k + 1) h) averaged with its
   // neighbours'; lambda is the CA's at the layer's middle (CaParams::lateral_at).
   const double half_h = without.z_m.empty() ? 0.0 : 0.5 * without.z_m.front();
@@ -238,7 +237,7 @@ Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, co
   WallProfile model = without;
   for (std::size_t i = 0; i < model.z_m.size(); ++i)
     model.p_h_Pa[i] += lateral.lateral_at(model.z_m[i] - half_h) * g[i];
-  model.physical = without.physical && with_one.physical;
+  model.physical = without.physical;
   e.misfit = misfit(target, model);
   return e;
 }
@@ -248,10 +247,9 @@ Calibration calibrate(const CaModel& model, const WallProfile& target, const Bou
   const double R_m = model.section->hydraulic_radius_m();
   const auto evaluator = [&](const CaModel& m) {
     return [&, m](const Knobs& k) {
-      Knobs one = k;
-      one.lateral_ratio = 1.0;
-      return fit_lateral(target, ensemble_profile(m, k, true), ensemble_profile(m, one, true), k, bounds,
-                         R_m);
+      std::vector<double> g;
+      const WallProfile without = ensemble_profile(m, k, &g);
+      return fit_lateral(target, without, g, k, bounds, R_m);
     };
   };
   CaModel screen = model;

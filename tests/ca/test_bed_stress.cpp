@@ -9,6 +9,7 @@
 
 #include "ca_fixtures.hpp"
 #include "silo/ca/automaton.hpp"
+#include "silo/ca/ensemble.hpp"
 #include "silo/geometry/shapes.hpp"
 
 using namespace silo;
@@ -107,6 +108,31 @@ TEST(BedStress, ARampOfTheLateralRatioPushesWithEachLayersOwnRatio) {
   CaParams none = params(parse_rule("random"), 10);
   none.lateral_depth_m = 1.0;
   EXPECT_FALSE(none.any_lateral());
+}
+
+// The ensemble's push per unit lambda (EnsembleOptions::lateral_unit) is
+// what a ratio adds to its mean p_h, row by row: the calibration's model of
+// every lambda(z) from one ensemble (calibrate::fit_lateral).
+TEST(BedStress, TheEnsemblesUnitPushIsWhatARatioAddsToItsMeanPh) {
+  const auto circle = geometry::make_circle(0.15, 48);
+  const Lattice lat(circle, bed(WallMode::smooth, true));
+  EnsembleOptions eo;
+  eo.runs = 6;
+  eo.seed0 = 4;
+  eo.threads = 2;
+  eo.lateral_unit = true;
+  const EnsembleResult a = run_ensemble(lat, params(parse_rule("random"), 70), eo);
+  eo.lateral_unit = false;
+  const EnsembleResult r = run_ensemble(lat, params(parse_rule("random"), 70, 0.35), eo);
+  ASSERT_EQ(a.lateral_unit_Pa.size(), a.profile.rows.size());
+  EXPECT_TRUE(r.lateral_unit_Pa.empty());
+  for (std::size_t k = 0; k < a.profile.rows.size(); ++k) {
+    EXPECT_GT(a.lateral_unit_Pa[k], 0.0) << k;
+    EXPECT_EQ(a.profile.rows[k].p_w_Pa, r.profile.rows[k].p_w_Pa) << k;
+    EXPECT_NEAR(r.profile.rows[k].p_h_Pa - a.profile.rows[k].p_h_Pa, 0.35 * a.lateral_unit_Pa[k],
+                1e-12 * r.profile.rows[k].p_h_Pa)
+        << k;
+  }
 }
 
 // Without walls the lattice has no open side: the in-layer contacts push

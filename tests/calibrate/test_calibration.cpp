@@ -59,25 +59,23 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
 // 0.5 A/U steps, and without a ramp when there is none. p_w is the base's.
 TEST(FitLateral, RecoversTheRampATargetWasMadeWith) {
   const double R_m = 0.025, h = 0.004;
-  WallProfile without, with_one;
+  WallProfile without;
   for (int k = 0; k < 90; ++k) {
     const double z = (k + 1) * h;
     without.z_m.push_back(z);
     without.p_h_Pa.push_back(300.0 * (1.0 - std::exp(-z / 0.1)));
     without.p_w_Pa.push_back(60.0 * (1.0 - std::exp(-z / 0.1)));
   }
-  with_one = without;
-  for (std::size_t i = 0; i < with_one.z_m.size(); ++i)
-    with_one.p_h_Pa[i] += 900.0 * (1.0 - std::exp(-with_one.z_m[i] / 0.12));
+  std::vector<double> g;
+  for (const double z : without.z_m) g.push_back(900.0 * (1.0 - std::exp(-z / 0.12)));
   ca::CaParams truth;
   truth.lateral_ratio = 0.08, truth.lateral_ratio_surface = 0.55, truth.lateral_depth_m = 6.5 * R_m;
   for (const bool ramp : {true, false}) {
     if (!ramp) truth.lateral_depth_m = 0.0;
     WallProfile target = without;
     for (std::size_t i = 0; i < target.z_m.size(); ++i)
-      target.p_h_Pa[i] +=
-          truth.lateral_at(target.z_m[i] - 0.5 * h) * (with_one.p_h_Pa[i] - without.p_h_Pa[i]);
-    const Evaluation e = fit_lateral(target, without, with_one, Knobs{}, Bounds{}, R_m);
+      target.p_h_Pa[i] += truth.lateral_at(target.z_m[i] - 0.5 * h) * g[i];
+    const Evaluation e = fit_lateral(target, without, g, Knobs{}, Bounds{}, R_m);
     EXPECT_NEAR(e.knobs.lateral_ratio, 0.08, 1e-9) << ramp;
     EXPECT_NEAR(e.misfit.p_h, 0.0, 1e-12) << ramp;
     EXPECT_NEAR(e.misfit.p_w, 0.0, 1e-15) << ramp;
@@ -91,9 +89,8 @@ TEST(FitLateral, RecoversTheRampATargetWasMadeWith) {
   }
   // Held inside its bounds: a target asking for more than lateral_hi gets it.
   WallProfile high = without;
-  for (std::size_t i = 0; i < high.z_m.size(); ++i)
-    high.p_h_Pa[i] += 2.0 * (with_one.p_h_Pa[i] - without.p_h_Pa[i]);
-  const Evaluation e = fit_lateral(high, without, with_one, Knobs{}, Bounds{}, R_m);
+  for (std::size_t i = 0; i < high.z_m.size(); ++i) high.p_h_Pa[i] += 2.0 * g[i];
+  const Evaluation e = fit_lateral(high, without, g, Knobs{}, Bounds{}, R_m);
   EXPECT_EQ(e.knobs.lateral_ratio, Bounds{}.lateral_hi);
   EXPECT_GT(e.misfit.p_h, 0.1);
 }

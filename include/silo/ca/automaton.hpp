@@ -69,6 +69,9 @@ struct CaLayerResult {
   double wall_vertical_N = 0.0;  // sum over wall contacts of -f_z
   double weight_N = 0.0;         // weight of the layer's grains
   std::int64_t sites = 0;        // grains present in the layer
+  // The in-layer contacts' push on the walls per unit lambda (Sweep::lateral),
+  // part of wall_normal_N times lambda; 0 on a lattice without them.
+  double lateral_unit_N = 0.0;
 };
 
 struct FloorLoad {

@@ -119,6 +119,9 @@ class RunningStats {
 // averaged over the three layers of one ABC stacking period (single-layer
 // values, which oscillate with the phase, in p_h_layer_Pa and p_w_layer_Pa).
 LayerProfile ca_profile(const Lattice& lattice, const CaResult& result);
+// Per row, the in-layer push on the walls per unit lambda as a pressure,
+// averaged over the stacking period as p_h is: p_h(lambda) - p_h(0).
+std::vector<double> lateral_unit_profile(const Lattice& lattice, const CaResult& result);
 
 // Several processes sharing one ensemble (MPI ranks: src/cli/mpi_team.cpp;
 // the automaton itself knows nothing of MPI). The runs go in rounds of
@@ -143,6 +146,9 @@ struct EnsembleOptions {
   // Called after each merged batch with the number of runs done (on rank 0).
   std::function<void(int done)> progress;
   EnsembleTeam team;  // one process by default
+  // Also the mean push of the in-layer contacts per unit lambda
+  // (EnsembleResult::lateral_unit_Pa): p_h is affine in lambda.
+  bool lateral_unit = false;
 };
 
 // How run_ensemble computes the quantiles of these options, for the summary.
@@ -154,6 +160,9 @@ struct EnsembleResult {
   LayerProfile profile;
   CaCounters counters;                // summed over the runs
   double max_balance_residual = 0.0;  // largest |balance residual| of any run
+  // With EnsembleOptions::lateral_unit, per row: the mean of
+  // lateral_unit_profile over the runs (Pa per unit lambda), else empty.
+  std::vector<double> lateral_unit_Pa;
 };
 
 EnsembleResult run_ensemble(const Lattice& lattice, const CaParams& params, const EnsembleOptions& options);

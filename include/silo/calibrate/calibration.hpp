@@ -126,10 +126,11 @@ using Evaluator = std::function<Evaluation(const Knobs&)>;
 Calibration calibrate(const Evaluator& evaluate, const Bounds& bounds, double resolution_deg,
                       const Evaluator& screen = {});
 
-// The lateral knobs of one point, solved: `without` and `with_one` are the
-// point's profiles with lambda = 0 and 1 (the same seeds), the target's
-// p_h fitted by lambda(z) over [lateral_lo, lateral_hi] (R_m = A/U, m).
-Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, const WallProfile& with_one,
+// The lateral knobs of one point, solved: `without` is the point's profile
+// with lambda = 0 and g its p_h per unit lambda at the same rows
+// (ca::EnsembleResult::lateral_unit_Pa); the target's p_h is fitted by
+// lambda(z) over [lateral_lo, lateral_hi] (R_m = A/U, m).
+Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, const std::vector<double>& g,
                        const Knobs& at, const Bounds& bounds, double R_m);
 
 }  // namespace silo::calibrate
