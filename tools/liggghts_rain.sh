@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The rain-filling cross-check of issue 17 ("the reference must itself be
-# checked"): `silo dem --config configs/compare_square.ini` against
+# checked"): `silo dem --config configs/compare_square.ini` (or CONFIG, e.g.
+# tools/liggghts/compare_square_fast.ini, its fast rain) against
 # LIGGGHTS-PUBLIC 3.8.0 (Debian's `liggghts`) on the same scenario, deck
 # tools/liggghts/in.silo_rain. Square silo, side 0.1 m, walls 0.45 m,
 # d = 6 mm, rho = 1150, mu = 0.5 grain-grain, mu_w = 0.364 grain-wall,

@@ -137,7 +137,10 @@ Misfit misfit(const WallProfile& target, const WallProfile& model) {
   }
   m.p_h = std::sqrt(sum_h / m.bands) / max_h;
   m.p_w = std::sqrt(sum_w / m.bands) / max_w;
-  m.combined = std::sqrt(0.5 * (m.p_h * m.p_h + m.p_w * m.p_w));
+  // The targets bound each misfit, so the fit leans on the larger: the
+  // 4-norm of the two, smooth (a compass search stalls on the kinks of a
+  // max) and within 19 % of the larger.
+  m.combined = std::sqrt(std::sqrt(0.5 * (std::pow(m.p_h, 4) + std::pow(m.p_w, 4))));
   return m;
 }
 

@@ -102,8 +102,8 @@ nlohmann::json repose_json(const dem::Engine& engine, const dem::Inserter& in, c
 
 // The fill's impact pressure against the settled bed's gamma A/U: a fast
 // rain lands on the growing bed with a dynamic surcharge, and the bed keeps
-// its imprint (measured on configs/compare_square.ini: 3.6 gamma A/U at
-// 20,000 grains/s, wall share 0.33; 0.9 at 10,000, 0.44; docs/dem.md).
+// its imprint (measured on the compare square: 3.6 gamma A/U at 20,000
+// grains/s, wall share 0.33; 0.9 at 10,000, 0.44; docs/dem.md).
 nlohmann::json insertion_json(const dem::DemParams& p, const dem::Inserter* in, const dem::InsertState& s,
                               double surface_z_m, double gamma_R_Pa) {
   nlohmann::json j = {{"mode", p.insert}};

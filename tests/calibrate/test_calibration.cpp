@@ -21,7 +21,7 @@ TEST(Misfit, IsTheRmsRelativeToTheTargetsMaximum) {
   const Misfit m = misfit(target, model);
   EXPECT_NEAR(m.p_h, 0.1 * std::sqrt((100 + 400 + 900 + 1600) / 4.0) / 40.0, 1e-12);
   EXPECT_EQ(m.p_w, 0.0);
-  EXPECT_NEAR(m.combined, m.p_h / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(m.combined, m.p_h / std::pow(2.0, 0.25), 1e-12);  // the 4-norm mean of p_h and 0
   EXPECT_EQ(m.bands, 4);
   // The model interpolated at the target's depths; bands beyond the model left out.
   const WallProfile coarse{{0.0, 0.3}, {0.0, 30.0}, {0.0, 3.0}};
@@ -38,7 +38,7 @@ TEST(Calibrate, FindsTheMinimumOfAKnownSurface) {
     Misfit& m = e.misfit;
     m.p_h = std::abs(k.friction_angle_deg - 37.3) / 50.0 + std::abs(k.wall_mobilisation_R - 7.7) / 100.0;
     m.p_w = std::abs(k.wall_friction_angle_deg - 12.6) / 50.0;
-    m.combined = std::sqrt(0.5 * (m.p_h * m.p_h + m.p_w * m.p_w));
+    m.combined = std::sqrt(std::sqrt(0.5 * (std::pow(m.p_h, 4) + std::pow(m.p_w, 4))));
     return e;
   };
   const Calibration c = calibrate(bowl, Bounds{}, 0.01);

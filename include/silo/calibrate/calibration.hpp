@@ -24,8 +24,9 @@
 // Misfit of a model profile against the target, per quantity q = p_h, p_w:
 //   e_q = sqrt(mean_bands (q_model(z) - q_target(z))^2) / max_bands q_target,
 // the model interpolated linearly at the target's band depths (bands beyond
-// the model's deepest layer are left out, and counted); combined
-// e = sqrt((e_h^2 + e_w^2) / 2).
+// the model's deepest layer are left out, and counted); combined, what the
+// fit minimises, e = ((e_h^4 + e_w^4) / 2)^(1/4): each is bounded by its
+// target (10 % on the fitted silo), so the larger weighs most.
 
 #include <cstdint>
 #include <functional>
