@@ -185,7 +185,7 @@ WallProfile ensemble_profile(const CaModel& model, const Knobs& knobs, std::vect
 
 WallProfile run_model(const CaModel& model, const Knobs& knobs) { return ensemble_profile(model, knobs); }
 
-// The in-layer push adds to the walls' normal load only (ca::Sweep::lateral:
+// The in-layer push adds to the walls' normal load only (ca::Sweep::bed_push:
 // no grain's load, no split, no wall friction changes), in proportion to
 // lambda. So p_h = p_h(0) + lambda(z) g(z) at every layer, g the push of
 // lambda = 1, and one ensemble gives the profile of every lambda(z): the
@@ -215,10 +215,12 @@ Evaluation fit_lateral(const WallProfile& target, const WallProfile& without, co
       std::min(bands.empty() ? 0.0 : target.z_m[bands.back()] / R_m + kLateralStepR, b.lateral_depth_hi_R);
   std::vector<double> ru(g.size()), rv(g.size()), u(y.size()), v(y.size());
   for (int n = 0; n == 0 || n * kLateralStepR <= deepest_R; ++n) {
-    const double depth_m = n * kLateralStepR * R_m;
+    // r is the CA's own ramp (CaParams::lateral_at) from 1 at the surface to 0.
+    ca::CaParams ramp;
+    ramp.lateral_ratio_surface = 1.0;
+    ramp.lateral_depth_m = n * kLateralStepR * R_m;
     for (std::size_t i = 0; i < g.size(); ++i) {
-      const double z = without.z_m[i] - half_h;
-      const double r = depth_m > 0.0 && z < depth_m ? 1.0 - z / depth_m : 0.0;
+      const double r = ramp.lateral_at(without.z_m[i] - half_h);
       ru[i] = r * g[i], rv[i] = g[i] - ru[i];
     }
     for (std::size_t j = 0; j < bands.size(); ++j) {
