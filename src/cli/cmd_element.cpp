@@ -17,24 +17,26 @@ namespace silo::cli {
 namespace {
 
 struct Tests {
-  bool oedometer = false, triaxial = false;
+  bool oedometer = false, triaxial = false, wave = false;
 };
 
 Tests parse_tests(const std::string& list) {
   if (list.empty())
-    throw InputError("--test NAME is required: oedometer | triaxial | all (see silo element --help)");
+    throw InputError("--test NAME is required: oedometer | triaxial | wave | all (see silo element --help)");
   Tests t;
   std::stringstream ss(list);
   for (std::string w; std::getline(ss, w, ',');) {
     w = trim(w);
     if (w == "all")
-      t.oedometer = t.triaxial = true;
+      t.oedometer = t.triaxial = t.wave = true;
     else if (w == "oedometer")
       t.oedometer = true;
     else if (w == "triaxial")
       t.triaxial = true;
+    else if (w == "wave")
+      t.wave = true;
     else
-      throw InputError("--test " + list + ": unknown test '" + w + "' (oedometer | triaxial | all)");
+      throw InputError("--test " + list + ": unknown test '" + w + "' (oedometer | triaxial | wave | all)");
   }
   return t;
 }
@@ -112,6 +114,14 @@ int run_element(const CommonOptions& opts) {
     io::write_file_atomic(opts.out_dir / "element_oedometer.csv", own.csv_comment() + io::oedometer_csv(oe));
     wrote.push_back("element_oedometer.csv");
   }
+  std::optional<element::WaveResult> wave;
+  if (tests.wave) {
+    wave = element::run_wave(p, d, rho, e, progress);
+    summary["wave"] = io::wave_summary(*wave);
+    const io::Validity own = book(summary["wave"], "wave");
+    io::write_file_atomic(opts.out_dir / "element_wave.csv", own.csv_comment() + io::wave_csv(*wave));
+    wrote.push_back("element_wave.csv");
+  }
   summary["seconds"] = seconds_since(t0);
   summary["threads"] = omp_get_max_threads();
   v.add_to(summary);
@@ -135,6 +145,10 @@ int run_element(const CommonOptions& opts) {
                   summary["oedometer"]["jaky_K0_config_phi"].get<double>());
     else if (tests.oedometer)
       std::printf("oedometer: no result (not valid: element_summary.json's invalid_reasons)\n");
+    if (wave)
+      for (const auto& f : wave->fits)
+        if (f.determined)
+          std::printf("wave: %s contacts: c ~ p^%.3f (+- %.3f)\n", f.law.c_str(), f.exponent, f.exponent_se);
     print_wrote(opts, wrote);
   }
   return finish(opts, v);

@@ -168,7 +168,7 @@ std::optional<CommonOptions> parse_command_line(const Command& cmd, int argc, ch
       "exit 0 for a finished run whose result is not valid (a DEM bed that did not settle); the files "
       "still say so");
   add(kTest, "test", po::value<std::string>(&o.test),
-      "the element test: oedometer | triaxial | all, or a comma list");
+      "the element test: oedometer | triaxial | wave | all, or a comma list");
   add(kTest, "write-material", po::value<std::string>(&write_material),
       "write the measured material as a config fragment material.ini into DIR (needs the triaxial)");
   add(0, "max-memory", po::value<std::string>(&max_memory),

@@ -35,6 +35,10 @@ void validate(const ElementParams& e) {
   require_stresses(e.confining_Pa, "element.confining");
   require(e.max_strain > 0.0 && e.max_strain <= 0.5, "element.max_strain", e.max_strain,
           "must be in (0, 0.5]");
+  require_stresses(e.wave_pressures_Pa, "element.wave_pressures");
+  require(e.wave_speed > 0.0 && e.wave_speed <= 0.05, "element.wave_speed", e.wave_speed,
+          "must be in (0, 0.05] (the piston's speed over sqrt(p / rho_s): a small strain)");
+  if (e.wave_laws.empty()) throw InputError("element.wave_laws: needs at least one contact law");
   require(e.tolerance > 0.0 && e.tolerance <= 0.2, "element.tolerance", e.tolerance, "must be in (0, 0.2]");
   require(e.max_time_s > 0.0 && e.max_time_s <= 1000.0, "element.max_time", e.max_time_s,
           "must be in (0, 1000] s");

@@ -1,8 +1,11 @@
 #include "silo/io/element_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "silo/common/text.hpp"
+#include "silo/dem/contact_law.hpp"
 #include "silo/io/output.hpp"
 
 namespace silo::io {
@@ -50,6 +53,21 @@ element::ElementParams read_element_params(const Config& c) {
   e.stresses_Pa = read_number_list(raw, "element.stresses", e.stresses_Pa);
   e.confining_Pa = read_number_list(raw, "element.confining", e.confining_Pa);
   e.max_strain = read_double(raw, "element.max_strain", e.max_strain);
+  e.wave_pressures_Pa = read_number_list(raw, "element.wave_pressures", e.wave_pressures_Pa);
+  e.wave_speed = read_double(raw, "element.wave_speed", e.wave_speed);
+  if (has_key(raw, "element.wave_laws")) {
+    e.wave_laws.clear();
+    std::istringstream words(read_word(raw, "element.wave_laws", ""));
+    for (std::string w; std::getline(words, w, ',');) {
+      w = trim(w);
+      if (w.empty()) continue;
+      const auto& laws = dem::contact_laws();
+      if (std::none_of(laws.begin(), laws.end(), [&](const auto& x) { return w == x.keyword; }))
+        throw InputError(describe(raw, "element.wave_laws") + ": unknown contact law '" + w + "' (expected " +
+                         dem::contact_law_keywords() + ")");
+      e.wave_laws.push_back(w);
+    }
+  }
   e.tolerance = read_double(raw, "element.tolerance", e.tolerance);
   e.max_time_s = read_double(raw, "element.max_time", e.max_time_s);
   try {
@@ -116,6 +134,51 @@ nlohmann::json oedometer_summary(const element::OedometerResult& r, double confi
   j["valid"] = reasons.empty();
   j["invalid_reasons"] = reasons;
   return j;
+}
+
+std::string wave_csv(const element::WaveResult& r) {
+  std::ostringstream o;
+  o << "law,pressure_Pa,packing,coordination,overlap_over_d,length_m,piston_m_s,step_Pa,t_depart_s,t_arrive_"
+       "s,"
+       "speed_m_s,strain_amplitude,arrived\n";
+  for (const auto& w : r.runs) {
+    const auto& m = w.prep.at_end;
+    o << w.law << ',' << number(w.pressure_Pa) << ',' << number(m.packing) << ',' << number(m.coordination)
+      << ',' << number(m.overlap_d) << ',' << number(w.length_m) << ',' << number(w.piston_m_s) << ','
+      << number(w.step_Pa) << ',' << number(w.t_depart_s) << ',' << number(w.t_arrive_s) << ','
+      << number(w.speed_m_s) << ',' << number(w.strain_amplitude) << ',' << (w.arrived ? 1 : 0) << '\n';
+  }
+  return o.str();
+}
+
+nlohmann::json wave_summary(const element::WaveResult& r) {
+  nlohmann::json runs = nlohmann::json::array(), fits = nlohmann::json::array();
+  nlohmann::json reasons = nlohmann::json::array();
+  for (const auto& w : r.runs) {
+    runs.push_back({{"law", w.law},
+                    {"pressure_Pa", w.pressure_Pa},
+                    {"preparation", prep_json(w.prep)},
+                    {"speed_m_s", w.speed_m_s},
+                    {"step_Pa", w.step_Pa},
+                    {"strain_amplitude", w.strain_amplitude},
+                    {"arrived", w.arrived}});
+    if (!w.prep.converged)
+      reasons.push_back(w.law + " at " + number(w.pressure_Pa) + " Pa: not prepared at rest");
+    if (!w.arrived)
+      reasons.push_back(w.law + " at " + number(w.pressure_Pa) + " Pa: no arrival within element.max_time");
+  }
+  for (const auto& f : r.fits) {
+    fits.push_back({{"law", f.law},
+                    {"exponent", f.exponent},
+                    {"exponent_se", f.exponent_se},
+                    {"determined", f.determined}});
+    if (!f.determined) reasons.push_back(f.law + ": the exponent needs arrivals at two or more pressures");
+  }
+  return {{"runs", runs},
+          {"fits", fits},
+          {"steps", r.steps},
+          {"valid", reasons.empty()},
+          {"invalid_reasons", reasons}};
 }
 
 std::string triaxial_csv(const element::TriaxialResult& r) {

@@ -187,6 +187,8 @@ std::vector<Row> rows() {
       {"element", "element_list_word", w, "--test triaxial --set element.confining=1e4,abc",
        "element.confining = 1e4,abc", "--set"},
       {"element", "element_test_word", w, "--test shear", "--test shear: unknown test 'shear'", "--test"},
+      {"element", "element_wave_law", w, "--test wave --set element.wave_laws=hooke,hertzian",
+       "element.wave_laws = hooke,hertzian (--set): unknown contact law 'hertzian'", "--set"},
       {"element", "element_material_needs_triaxial", w, "--test oedometer --write-material WM",
        "--write-material", "needs the triaxial"},
       {"check", "calibrate_runs", w + "[calibrate]\nruns = 1\n", "", "calibrate.runs = 1", "@:9"},

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "box.hpp"
 #include "silo/element/element.hpp"
@@ -134,6 +135,47 @@ TEST(ElementEnvelope, DilatancyAngleOfItsLimitingCases) {
   EXPECT_EQ(dilatancy_sin(0.01, 0.0), 0.0);
   EXPECT_DOUBLE_EQ(deg(std::asin(dilatancy_sin(0.01, 0.01))), -90.0);
   EXPECT_DOUBLE_EQ(dilatancy_sin(0.01, -0.01), 1.0 / 3.0);
+}
+
+// The speed's power law in logs: exact on a power law, with no error; the
+// standard error of the slope from the scatter about it.
+TEST(ElementWave, PowerLawFitRecoversTheExponent) {
+  const WaveFit f = power_law({{{1e4, 2.0 * std::pow(1e4, 1.0 / 6.0)},
+                                {4e4, 2.0 * std::pow(4e4, 1.0 / 6.0)},
+                                {1.6e5, 2.0 * std::pow(1.6e5, 1.0 / 6.0)}}});
+  ASSERT_TRUE(f.determined);
+  EXPECT_NEAR(f.exponent, 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(f.exponent_se, 0.0, 1e-9);
+  const WaveFit g = power_law({{{1e4, 100.0}, {4e4, 110.0}, {1.6e5, 100.0}}});
+  EXPECT_NEAR(g.exponent, 0.0, 1e-12);  // symmetric scatter about a flat line
+  EXPECT_GT(g.exponent_se, 0.0);
+  EXPECT_FALSE(power_law({{{1e4, 1.0}}}).determined);
+  EXPECT_FALSE(power_law({{{1e4, 1.0}, {1e4, 2.0}}}).determined);
+}
+
+// A small sample (600 grains, about 8 across): a front is found at every
+// pressure, it is faster than the piston by orders, and the Hertz contacts'
+// speed grows with p markedly more than the linear ones' (effective medium:
+// p^(1/6) against p^0; a box this small is far from either, so the orders,
+// not the values, are asserted).
+TEST(ElementWave, HertzContactsStiffenWithPressureAndLinearOnesHardly) {
+  ElementParams e = small(600);
+  e.wave_pressures_Pa = {1e4, 1.6e5};
+  const WaveResult r = run_wave(grains(0.5), kD, kRho, e);
+  ASSERT_EQ(r.runs.size(), 4u);
+  ASSERT_EQ(r.fits.size(), 2u);
+  for (const WaveRun& w : r.runs) {
+    EXPECT_TRUE(w.prep.converged) << w.law << " " << w.pressure_Pa;
+    ASSERT_TRUE(w.arrived) << w.law << " " << w.pressure_Pa;
+    EXPECT_LT(w.strain_amplitude, 1e-3) << w.law;
+    EXPECT_GT(w.step_Pa, 0.0);
+  }
+  EXPECT_EQ(r.fits[0].law, "hooke");
+  EXPECT_EQ(r.fits[1].law, "hertz");
+  std::printf("wave exponents: hooke %.3f, hertz %.3f\n", r.fits[0].exponent, r.fits[1].exponent);
+  EXPECT_GT(r.fits[1].exponent, r.fits[0].exponent + 0.05);
+  EXPECT_GT(r.fits[1].exponent, 0.05);
+  EXPECT_LT(std::abs(r.fits[0].exponent), 0.15);
 }
 
 TEST(ElementParams, BadValuesAreRefusedNamingTheKey) {

@@ -35,6 +35,12 @@ struct ElementParams {
   std::vector<double> stresses_Pa{1e4, 2e4, 4e4};  // element.stresses: oedometer levels (then back down)
   std::vector<double> confining_Pa{1e4, 2e4};      // element.confining: triaxial confining stresses
   double max_strain = 0.2;                         // element.max_strain: the triaxial's axial strain
+  // element.wave_pressures: the wave test's confining stresses; element.wave_laws:
+  // the contact laws it runs (dem.contact keywords); element.wave_speed: the
+  // piston's speed over sqrt(p / rho_s)
+  std::vector<double> wave_pressures_Pa{2e4, 8e4, 3.2e5};
+  std::vector<std::string> wave_laws{"hooke", "hertz"};
+  double wave_speed = 2e-3;
   double tolerance = 0.01;   // element.tolerance: relative stress error of a servo at rest
   double max_time_s = 10.0;  // element.max_time: time limit of one stage (s)
 };
@@ -123,6 +129,36 @@ struct TriaxialResult {
   std::uint64_t steps = 0;
 };
 
+// One wave through one sample: the x- face pushed in at a constant speed,
+// the others held; the front's time of flight from the x- face (its stress
+// rise at half its step A) to the x+ face (its rise to A, half the doubled
+// step a rigid face sees).
+struct WaveRun {
+  std::string law;
+  double pressure_Pa = 0.0;
+  Preparation prep;
+  double length_m = 0.0;                      // along x, the path
+  double piston_m_s = 0.0;                    // the x- face's speed
+  double step_Pa = 0.0;                       // A: the x- face's stress step when the front reaches x+
+  double t_depart_s = 0.0, t_arrive_s = 0.0;  // since the push began
+  double speed_m_s = 0.0;                     // length / (t_arrive - t_depart)
+  double strain_amplitude = 0.0;              // piston speed / wave speed
+  bool arrived = false;                       // the front reached x+ within element.max_time
+};
+
+// Per law: the speed against p fitted as c ~ p^n (least squares in logs).
+struct WaveFit {
+  std::string law;
+  double exponent = 0.0, exponent_se = 0.0;  // se: 0 with two pressures
+  bool determined = false;                   // two or more arrivals at distinct p
+};
+
+struct WaveResult {
+  std::vector<WaveRun> runs;
+  std::vector<WaveFit> fits;
+  std::uint64_t steps = 0;
+};
+
 // A progress line's content (between stages, and every output step).
 using ProgressFn = std::function<void(const std::string&)>;
 
@@ -130,6 +166,10 @@ OedometerResult run_oedometer(const dem::DemParams& p, double d_m, double rho_kg
                               const ProgressFn& progress = {});
 TriaxialResult run_triaxial(const dem::DemParams& p, double d_m, double rho_kg_m3, const ElementParams& e,
                             const ProgressFn& progress = {});
+WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const ElementParams& e,
+                    const ProgressFn& progress = {});
+// ln c = n ln p + b by least squares over the points (p, c).
+WaveFit power_law(const std::vector<std::array<double, 2>>& p_c);
 
 // Exposed for the tests.
 Envelope mohr_coulomb_envelope(const std::vector<std::array<double, 2>>& sigma_1_3_Pa);

@@ -24,5 +24,7 @@ nlohmann::json oedometer_summary(const element::OedometerResult& r, double confi
                                  const double* phi_cs_deg);
 std::string triaxial_csv(const element::TriaxialResult& r);
 nlohmann::json triaxial_summary(const element::TriaxialResult& r, double config_phi_deg);
+std::string wave_csv(const element::WaveResult& r);
+nlohmann::json wave_summary(const element::WaveResult& r);
 
 }  // namespace silo::io

@@ -1,0 +1,124 @@
+// The wave test: per contact law and confining stress a sample prepared
+// isotropically, then a P-wave sent along x by a piston (the x- face moving
+// in at a constant small speed u, every other face held). The incident
+// stress step is A = Z u (Z = rho_b c); a rigid face reflects it, so the
+// x+ face's stress rises towards 2A. The speed is the box's length over the
+// time between the x- face reaching A/2 and the x+ face reaching A: each
+// crossing at half of its own step, so a front that spreads as it travels
+// is timed at its middle at both ends.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "box.hpp"
+
+namespace silo::element {
+
+WaveFit power_law(const std::vector<std::array<double, 2>>& p_c) {
+  WaveFit f;
+  const std::size_t n = p_c.size();
+  if (n < 2) return f;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [p, c] : p_c) {
+    const double x = std::log(p), y = std::log(c);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double dn = double(n), den = dn * sxx - sx * sx;
+  if (!(den > 1e-12 * dn * sxx)) return f;
+  f.exponent = (dn * sxy - sx * sy) / den;
+  const double b = (sy - f.exponent * sx) / dn;
+  if (n > 2) {
+    double ss = 0.0;
+    for (const auto& [p, c] : p_c) {
+      const double r = std::log(c) - (f.exponent * std::log(p) + b);
+      ss += r * r;
+    }
+    f.exponent_se = std::sqrt(ss / (dn - 2.0) * dn / den);
+  }
+  f.determined = true;
+  return f;
+}
+
+namespace {
+
+WaveRun one_wave(const dem::DemParams& q, double d_m, double rho, const ElementParams& e,
+                 double pressure_Pa) {
+  WaveRun w;
+  w.law = q.contact;
+  w.pressure_Pa = pressure_Pa;
+  Box box = test_box(q, d_m, rho, e);
+  w.prep = prepare(box, pressure_Pa, q, e);
+  const BoxMeasure base = box.measure();
+  w.length_m = base.length_m[0];
+  w.piston_m_s = e.wave_speed * std::sqrt(pressure_Pa / rho);
+  Drives piston;  // every face held but x-, which moves in at u
+  piston[x_lo] = {Drive::strain_rate, w.piston_m_s / w.length_m};
+  const double t0 = box.engine().time_s();
+  std::vector<double> t, lo, hi;  // every step: time since the push, each face's stress rise
+  box.run(
+      piston, 0.0, e.max_time_s, [] { return true; },
+      [&](const BoxMeasure& m) {
+        t.push_back(m.time_s - t0);
+        lo.push_back(m.face_Pa[x_lo] - base.face_Pa[x_lo]);
+        hi.push_back(m.face_Pa[x_hi] - base.face_Pa[x_hi]);
+        // Stop once x+ has felt the front clearly: its rise past the x- step
+        // that has built up meanwhile (before the reflection returns to x-),
+        // and past the sample's own stress noise at rest (a tenth of the
+        // servos' tolerance).
+        return lo.back() > 0.0 && hi.back() >= lo.back() && hi.back() > 0.1 * e.tolerance * pressure_Pa;
+      });
+  if (t.empty() || !(hi.back() >= lo.back() && lo.back() > 0.0)) return w;
+  // A: the x- step when x+ first rose above a twentieth of it.
+  std::size_t k = 0;
+  while (k < t.size() && !(hi[k] > 0.05 * std::max(lo[k], 1e-300))) ++k;
+  w.step_Pa = lo[std::min(k, t.size() - 1)];
+  const auto first = [&](const std::vector<double>& s, double level) {
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s[i] >= level) {
+        if (i == 0) return t[0];
+        const double f = (level - s[i - 1]) / (s[i] - s[i - 1]);  // between the two steps
+        return t[i - 1] + f * (t[i] - t[i - 1]);
+      }
+    return -1.0;
+  };
+  w.t_depart_s = first(lo, 0.5 * w.step_Pa);
+  w.t_arrive_s = first(hi, w.step_Pa);
+  w.arrived = w.t_depart_s >= 0.0 && w.t_arrive_s > w.t_depart_s;
+  if (w.arrived) {
+    w.speed_m_s = w.length_m / (w.t_arrive_s - w.t_depart_s);
+    w.strain_amplitude = w.piston_m_s / w.speed_m_s;
+  }
+  return w;
+}
+
+}  // namespace
+
+WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const ElementParams& e,
+                    const ProgressFn& progress) {
+  validate(e);
+  WaveResult out;
+  for (const std::string& law : e.wave_laws) {
+    dem::DemParams q = p;
+    q.contact = law;
+    std::vector<std::array<double, 2>> points;
+    for (const double pressure : e.wave_pressures_Pa) {
+      WaveRun w = one_wave(q, d_m, rho_kg_m3, e, pressure);
+      if (w.arrived) points.push_back({pressure, w.speed_m_s});
+      if (progress) {
+        char line[200];
+        std::snprintf(line, sizeof line, "wave: %s at %.4g Pa: packing %.4f, c = %.4g m/s (A = %.3g Pa)%s",
+                      law.c_str(), pressure, w.prep.at_end.packing, w.speed_m_s, w.step_Pa,
+                      w.arrived ? "" : " (no arrival)");
+        progress(line);
+      }
+      out.runs.push_back(std::move(w));
+    }
+    WaveFit f = power_law(points);
+    f.law = law;
+    out.fits.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace silo::element
