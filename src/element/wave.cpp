@@ -62,17 +62,22 @@ WaveRun one_wave(const dem::DemParams& q, double d_m, double rho, const ElementP
         t.push_back(m.time_s - t0);
         lo.push_back(m.face_Pa[x_lo] - base.face_Pa[x_lo]);
         hi.push_back(m.face_Pa[x_hi] - base.face_Pa[x_hi]);
-        // Stop once x+ has felt the front clearly: its rise past the x- step
-        // that has built up meanwhile (before the reflection returns to x-),
-        // and past the sample's own stress noise at rest (a tenth of the
-        // servos' tolerance).
-        return lo.back() > 0.0 && hi.back() >= lo.back() && hi.back() > 0.1 * e.tolerance * pressure_Pa;
+        // Stop once x+ has felt the front clearly: past 1.5 times the x- step
+        // built up meanwhile (it tends to twice that step; the reflection
+        // has not come back to x- yet), and past the noise at rest (a tenth
+        // of the servos' tolerance).
+        return lo.back() > 0.0 && hi.back() >= 1.5 * lo.back() && hi.back() > 0.1 * e.tolerance * pressure_Pa;
       });
-  if (t.empty() || !(hi.back() >= lo.back() && lo.back() > 0.0)) return w;
-  // A: the x- step when x+ first rose above a twentieth of it.
-  std::size_t k = 0;
-  while (k < t.size() && !(hi[k] > 0.05 * std::max(lo[k], 1e-300))) ++k;
-  w.step_Pa = lo[std::min(k, t.size() - 1)];
+  if (t.empty() || !(hi.back() >= 1.5 * lo.back() && lo.back() > 0.0)) return w;
+  // A: the x- face's step before the front reaches x+ (until x+ has risen
+  // to a quarter of the step), its mean over the second half of that time:
+  // the first layers' own spring-back at the piston has passed by then.
+  std::size_t before = 0;
+  while (before < t.size() && !(hi[before] > 0.25 * lo[before])) ++before;
+  if (before < 2) return w;
+  double sum = 0.0;
+  for (std::size_t k = before / 2; k < before; ++k) sum += lo[k];
+  w.step_Pa = sum / double(before - before / 2);
   const auto first = [&](const std::vector<double>& s, double level) {
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s[i] >= level) {

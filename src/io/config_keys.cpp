@@ -179,7 +179,7 @@ const std::vector<KeyInfo>& known_keys() {
        "oedometer: vertical stresses to load to, then unload through (Pa, default 1e4, 2e4, 4e4)"},
       {"element.confining", "triaxial: confining stresses, one sample each (Pa, default 1e4, 2e4)"},
       {"element.max_strain", "triaxial: axial strain to load to (default 0.2)"},
-      {"element.wave_pressures", "wave: the confining stresses (Pa, default \"2e4, 8e4, 3.2e5\")"},
+      {"element.wave_pressures", "wave: the confining stresses (Pa, default \"2.5e3, 1e4, 4e4\")"},
       {"element.wave_laws", "wave: the contact laws it runs (default \"hooke, hertz\")"},
       {"element.wave_speed", "wave: the piston's speed over sqrt(p / rho_s) (default 0.002)"},
       {"element.tolerance", "relative stress error of a servo at rest (default 0.01)"},

@@ -38,7 +38,7 @@ struct ElementParams {
   // element.wave_pressures: the wave test's confining stresses; element.wave_laws:
   // the contact laws it runs (dem.contact keywords); element.wave_speed: the
   // piston's speed over sqrt(p / rho_s)
-  std::vector<double> wave_pressures_Pa{2e4, 8e4, 3.2e5};
+  std::vector<double> wave_pressures_Pa{2.5e3, 1e4, 4e4};
   std::vector<std::string> wave_laws{"hooke", "hertz"};
   double wave_speed = 2e-3;
   double tolerance = 0.01;   // element.tolerance: relative stress error of a servo at rest
