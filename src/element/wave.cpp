@@ -1,11 +1,10 @@
 // The wave test: per contact law and confining stress a sample prepared
 // isotropically, then a P-wave sent along x by a piston (the x- face moving
 // in at a constant small speed u, every other face held). The incident
-// stress step is A = Z u (Z = rho_b c); a rigid face reflects it, so the
-// x+ face's stress rises towards 2A. The speed is the box's length over the
-// time between the x- face reaching A/2 and the x+ face reaching A: each
-// crossing at half of its own step, so a front that spreads as it travels
-// is timed at its middle at both ends.
+// stress step is A = Z u (Z = rho_b c); at the rigid x+ face the front
+// rises to between A and 2A (2A without attenuation). The speed is the
+// box's length over the time between each face's stress reaching A/2: the
+// front's leading edge at both ends.
 
 #include <algorithm>
 #include <cmath>
@@ -56,24 +55,27 @@ WaveRun one_wave(const dem::DemParams& q, double d_m, double rho, const ElementP
   piston[x_lo] = {Drive::strain_rate, w.piston_m_s / w.length_m};
   const double t0 = box.engine().time_s();
   std::vector<double> t, lo, hi;  // every step: time since the push, each face's stress rise
+  // The piston stops at a strain of 1e-3 at most: a front slower than that
+  // is no wave of this sample (and the sample would be compressed instead).
+  const double window_s = std::min(e.max_time_s, 1e-3 * w.length_m / w.piston_m_s);
   box.run(
-      piston, 0.0, e.max_time_s, [] { return true; },
+      piston, 0.0, window_s, [] { return true; },
       [&](const BoxMeasure& m) {
         t.push_back(m.time_s - t0);
         lo.push_back(m.face_Pa[x_lo] - base.face_Pa[x_lo]);
         hi.push_back(m.face_Pa[x_hi] - base.face_Pa[x_hi]);
-        // Stop once x+ has felt the front clearly: past 1.5 times the x- step
-        // built up meanwhile (it tends to twice that step; the reflection
-        // has not come back to x- yet), and past the noise at rest (a tenth
-        // of the servos' tolerance).
-        return lo.back() > 0.0 && hi.back() >= 1.5 * lo.back() && hi.back() > 0.1 * e.tolerance * pressure_Pa;
+        // Stop once x+ has risen to the x- step built up meanwhile, past the
+        // noise at rest (a tenth of the servos' tolerance); the reflection has
+        // not come back to x- yet.
+        return lo.back() > 0.0 && hi.back() >= lo.back() && hi.back() > 0.1 * e.tolerance * pressure_Pa;
       });
-  if (t.empty() || !(hi.back() >= 1.5 * lo.back() && lo.back() > 0.0)) return w;
-  // A: the x- face's step before the front reaches x+ (until x+ has risen
-  // to a quarter of the step), its mean over the second half of that time:
-  // the first layers' own spring-back at the piston has passed by then.
-  std::size_t before = 0;
-  while (before < t.size() && !(hi[before] > 0.25 * lo[before])) ++before;
+  if (t.empty() || !(hi.back() >= lo.back() && lo.back() > 0.0)) return w;
+  // A: the x- face's step before the front reaches x+ (the last time x+
+  // was at or below a quarter of it: its noise at rest may cross that
+  // early on), its mean over the second half of that time, when the first
+  // layers' own spring-back at the piston has passed.
+  std::size_t before = t.size();
+  while (before > 0 && hi[before - 1] > 0.25 * lo[before - 1]) --before;
   if (before < 2) return w;
   double sum = 0.0;
   for (std::size_t k = before / 2; k < before; ++k) sum += lo[k];
@@ -88,7 +90,7 @@ WaveRun one_wave(const dem::DemParams& q, double d_m, double rho, const ElementP
     return -1.0;
   };
   w.t_depart_s = first(lo, 0.5 * w.step_Pa);
-  w.t_arrive_s = first(hi, w.step_Pa);
+  w.t_arrive_s = first(hi, 0.5 * w.step_Pa);
   w.arrived = w.t_depart_s >= 0.0 && w.t_arrive_s > w.t_depart_s;
   if (w.arrived) {
     w.speed_m_s = w.length_m / (w.t_arrive_s - w.t_depart_s);
