@@ -145,10 +145,15 @@ int run_element(const CommonOptions& opts) {
                   summary["oedometer"]["jaky_K0_config_phi"].get<double>());
     else if (tests.oedometer)
       std::printf("oedometer: no result (not valid: element_summary.json's invalid_reasons)\n");
-    if (wave)
+    if (wave) {
       for (const auto& f : wave->fits)
         if (f.determined)
-          std::printf("wave: %s contacts: c ~ p^%.3f (+- %.3f)\n", f.law.c_str(), f.exponent, f.exponent_se);
+          std::printf("wave: %s contacts: c ~ p^%.3f (+- %.3f); at a fixed fabric p^%.3f (+- %.3f)\n",
+                      f.law.c_str(), f.exponent, f.exponent_se, f.fabric_exponent, f.fabric_exponent_se);
+        else
+          std::printf("wave: %s contacts: no exponent (not valid: element_summary.json's invalid_reasons)\n",
+                      f.law.c_str());
+    }
     print_wrote(opts, wrote);
   }
   return finish(opts, v);

@@ -118,4 +118,69 @@ template <class S>
   return (-(std::min(mu_r * std::abs(f_normal) * r_eff, cap) / speed)) * w_r;
 }
 
+// Rolling resistance as an elastic-plastic spring-dashpot (Ai et al.,
+// Powder Technol. 206 (2011) 269, model C; LIGGGHTS `rolling_friction epsd`):
+//   M_k += -k_r w_r dt, kept in the tangent plane of n,  |M_k| <= mu_r |F_n| r*,
+//   k_r = 2.25 k_n mu_r^2 r*^2,  k_n = F_el / delta (the law's secant stiffness),
+//   M = M_k - C_r w_r while M_k is below its limit (M = M_k at it),
+//   C_r = 2 eta_r sqrt(I_r k_r),  I_r = 1 / inv_inertia_sum.
+// The spring M_k is the contact's history `m_roll` (N m, in/out); the
+// torque M on the grain is returned (the partner gets -M). Unlike the
+// constant torque above it holds a grain still under a torque below its
+// limit: with the constant torque a grain on a slope creeps by w dt every
+// step (w ~ T dt / I), and a large heap keeps avalanching off its creeping
+// surface. The dashpot damps the spring's own oscillation (without it a
+// stopped sphere rocks on). `e_before`, `e_after`: the spring's energy
+// |M_k|^2 / (2 k_r) around the step, J.
+[[gnu::always_inline]] inline V3 rolling_spring(double mu_r, double eta_r, double f_normal, double k_n,
+                                                double r_eff, const V3& w, const V3& n, double dt,
+                                                double inv_inertia_sum, V3& m_roll, double& e_before,
+                                                double& e_after) {
+  const double k_r = 2.25 * k_n * mu_r * mu_r * r_eff * r_eff;
+  if (!(k_r > 0.0)) {
+    m_roll = {};
+    e_before = e_after = 0.0;
+    return {};
+  }
+  const V3 w_r = w - dot(w, n) * n;
+  V3 m = m_roll - dot(m_roll, n) * n;  // the contact turned since the last step
+  e_before = 0.5 * squared_norm(m) / k_r;
+  m = m - (k_r * dt) * w_r;
+  const double cap = mu_r * std::abs(f_normal) * r_eff, size2 = squared_norm(m);
+  const bool at_limit = size2 > cap * cap;
+  if (at_limit) m = (cap / std::sqrt(size2)) * m;  // rolling: the spring at its limit
+  e_after = 0.5 * squared_norm(m) / k_r;
+  m_roll = m;
+  if (at_limit) return m;
+  return m - (2.0 * eta_r * std::sqrt(k_r / inv_inertia_sum)) * w_r;
+}
+
+// The rolling resistance of one contact, as the pair's constants choose
+// (cdt or epsd), with its energy: `dissipated_J` the work the torque takes
+// this step less the change of the spring's energy, `elastic_J` the
+// spring's energy after it. `m_roll`: epsd's history (untouched by cdt).
+struct RollTorque {
+  V3 torque;
+  double dissipated_J = 0.0, elastic_J = 0.0;
+};
+template <class Law>
+[[gnu::always_inline]] inline RollTorque roll_torque(const PairConstants& pc, double delta, double f_normal,
+                                                     const V3& w, const V3& n, double dt,
+                                                     double inv_inertia_sum, Vec3& m_roll) {
+  RollTorque r;
+  if (!pc.roll_spring) {
+    r.torque = rolling_torque(pc.mu_roll, f_normal, pc.r_eff_m, w, n, dt, inv_inertia_sum);
+    r.dissipated_J = -dot(r.torque, w) * dt;
+    return r;
+  }
+  const double k_n = Law::at(pc, delta).f_elastic / delta;
+  V3 m = v3(m_roll);
+  double e_before = 0.0;
+  r.torque = rolling_spring(pc.mu_roll, pc.roll_damping, f_normal, k_n, pc.r_eff_m, w, n, dt, inv_inertia_sum,
+                            m, e_before, r.elastic_J);
+  store(m_roll, m);
+  r.dissipated_J = -dot(r.torque, w) * dt - (r.elastic_J - e_before);
+  return r;
+}
+
 }  // namespace silo::dem

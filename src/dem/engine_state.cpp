@@ -70,9 +70,10 @@ void Engine::load_state(ByteReader& in) {
   const bool lists_ok =
       l.offset.size() == n + 1 && l.rev_offset.size() == n + 1 && l.wall_offset.size() == n + 1 &&
       l.partner.size() == l.offset.back() && l.wall_facet.size() == l.wall_offset.back() &&
-      l.pos_at_build.size() == n && l.xi.size() == l.partner.size() && l.force.size() == l.partner.size() &&
-      l.partner_torque.size() == l.partner.size() && l.touching.size() == l.partner.size() &&
-      l.rev_entry.size() == l.partner.size() && l.wall_xi.size() == l.wall_facet.size() &&
+      l.pos_at_build.size() == n && l.xi.size() == l.partner.size() && l.roll.size() == l.partner.size() &&
+      l.force.size() == l.partner.size() && l.partner_torque.size() == l.partner.size() &&
+      l.touching.size() == l.partner.size() && l.rev_entry.size() == l.partner.size() &&
+      l.wall_xi.size() == l.wall_facet.size() && l.wall_roll.size() == l.wall_facet.size() &&
       l.wall_force.size() == l.wall_facet.size() && l.wall_point.size() == l.wall_facet.size();
   if (!lists_ok) throw InputError("neighbour lists do not match the grains");
   if (g.nx != grid_.nx || g.ny != grid_.ny || g.nz != grid_.nz || g.cell_m != grid_.cell_m)

@@ -103,6 +103,7 @@ void Engine::pair_pass(const Law& law) {
   const PairArrays arrays = pair_arrays(law);
   const std::uint32_t* row_offset = lists_.offset.data();
   const PairConstants* entry_pc = entry_pc_.data();  // PerPair: each entry's own
+  Vec3* const roll_entries = lists_.roll.data();     // epsd's rolling springs
   for_each_grain_balanced(
       p_.size(), [&](std::size_t i) { return row_offset[i] + 2 * i; },  // a row costs about two entries more
       [&](std::size_t i) {
@@ -120,6 +121,7 @@ void Engine::pair_pass(const Law& law) {
         Vec3* __restrict force_e = a.force_e;
         Vec3* __restrict ptorque_e = a.ptorque_e;
         Touch* __restrict touching = a.touching;
+        Vec3* __restrict roll_e = roll_entries;
         const PairConstants& pc_class = a.pc;
         const V3 g = a.g;
         const double dt = a.dt, c = a.c;
@@ -157,6 +159,7 @@ void Engine::pair_pass(const Law& law) {
             if (!touch & (touching[e] == Touch::yes)) {  // the contact opened (& : no branch on touch)
               touching[e] = Touch::no;
               xi_e[e].setZero();
+              if constexpr (Rolling) roll_e[e].setZero();
               force_e[e].setZero();
               store(ptorque_e[e], kMinusZero);
             }
@@ -183,11 +186,12 @@ void Engine::pair_pass(const Law& law) {
             if constexpr (Rolling) {
               if (pc.mu_roll > 0.0) {
                 const V3 w = wi - wj;
-                const V3 t_r = rolling_torque(pc.mu_roll, cf.f_normal, pc.r_eff_m, w, nrm, dt,
-                                              inv_inertia[i] + inv_inertia[j]);
-                t += t_r;
-                pt -= t_r;
-                d_t -= dot(t_r, w) * dt;
+                const RollTorque r = roll_torque<Law>(pc, kin.delta, cf.f_normal, w, nrm, dt,
+                                                      inv_inertia[i] + inv_inertia[j], roll_e[e]);
+                t += r.torque;
+                pt -= r.torque;
+                d_t += r.dissipated_J;
+                if constexpr (Record) rec_.elastic_J[i] += r.elastic_J;
               }
             }
             store(force_e[e], cf.force);
@@ -234,6 +238,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
   const std::uint32_t* __restrict wall_offset = lists_.wall_offset.data();
   const std::uint32_t* __restrict wall_facet = lists_.wall_facet.data();
   Vec3* __restrict wall_xi = lists_.wall_xi.data();
+  Vec3* __restrict wall_roll = lists_.wall_roll.data();
   Vec3* __restrict wall_force = lists_.wall_force.data();
   Vec3* __restrict wall_point = lists_.wall_point.data();
   const bool moving_walls = !s_.walls.planes.empty();
@@ -266,6 +271,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       const WallPoint3 w = s_.walls.nearest(wall_facet[e], pos[i]);
       if (!w.counted || w.distance_m >= ri) {
         wall_xi[e].setZero();
+        if constexpr (Rolling) wall_roll[e].setZero();
         wall_force[e].setZero();
         continue;
       }
@@ -284,9 +290,11 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       diss_t[i] += cf.d_tangential;
       if constexpr (Rolling) {
         if (pc.mu_roll > 0.0) {
-          const V3 t_r = rolling_torque(pc.mu_roll, cf.f_normal, pc.r_eff_m, wi, nrm, dt, inv_inertia[i]);
-          t += t_r;
-          diss_t[i] -= dot(t_r, wi) * dt;
+          const RollTorque r =
+              roll_torque<Law>(pc, delta, cf.f_normal, wi, nrm, dt, inv_inertia[i], wall_roll[e]);
+          t += r.torque;
+          diss_t[i] += r.dissipated_J;
+          if constexpr (Record) rec_.elastic_J[i] += r.elastic_J;
         }
       }
       store(wall_force[e], cf.force);

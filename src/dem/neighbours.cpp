@@ -14,25 +14,33 @@ int clamp_cell(double v, double origin, double cell, int n) {
   return static_cast<int>(k);
 }
 
+// A contact's history: the tangential spring and epsd's rolling torque.
+struct Spring {
+  Vec3 xi = Vec3::Zero(), roll = Vec3::Zero();
+  bool open() const { return xi != Vec3::Zero() || roll != Vec3::Zero(); }
+  Spring flipped() const { return {Vec3(-xi), Vec3(-roll)}; }  // seen from the partner
+};
+
 // History of the previous build, keyed by stable id: for grain id g, entries
-// start[g] .. start[g+1] of `key` (partner id or facet) and `xi`. Only open
-// contacts (xi != 0) are kept.
+// start[g] .. start[g+1] of `key` (partner id or facet) and `spring`. Only
+// open contacts (some history != 0) are kept.
 struct SavedHistory {
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> key;
-  std::vector<Vec3> xi;
+  std::vector<Spring> spring;
 
-  Vec3 find(std::uint32_t g, std::uint32_t k) const {
-    if (start.empty()) return Vec3::Zero();
+  Spring find(std::uint32_t g, std::uint32_t k) const {
+    if (start.empty()) return {};
     for (std::uint32_t e = start[g]; e < start[g + 1]; ++e)
-      if (key[e] == k) return xi[e];
-    return Vec3::Zero();
+      if (key[e] == k) return spring[e];
+    return {};
   }
 };
 
 template <class KeyOf>
 SavedHistory save_history(const Particles& p, const std::vector<std::uint32_t>& offset,
-                          const std::vector<Vec3>& xi, KeyOf key_of) {
+                          const std::vector<Vec3>& xi, const std::vector<Vec3>& roll, KeyOf key_of) {
+  const auto at_entry = [&](std::uint32_t e) { return Spring{xi[e], roll[e]}; };
   SavedHistory h;
   const std::size_t n = p.size();
   // Grains appended since the build (rain) sit after the old slots and have no history yet.
@@ -41,17 +49,17 @@ SavedHistory save_history(const Particles& p, const std::vector<std::uint32_t>& 
   h.start.assign(n + 1, 0);
   for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = offset[s]; e < offset[s + 1]; ++e)
-      if (xi[e] != Vec3::Zero()) ++h.start[p.id[s] + 1];
+      if (at_entry(e).open()) ++h.start[p.id[s] + 1];
   for (std::size_t g = 0; g < n; ++g) h.start[g + 1] += h.start[g];
   h.key.resize(h.start[n]);
-  h.xi.resize(h.start[n]);
+  h.spring.resize(h.start[n]);
   std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
   for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = offset[s]; e < offset[s + 1]; ++e)
-      if (xi[e] != Vec3::Zero()) {
+      if (at_entry(e).open()) {
         const std::uint32_t at = fill[p.id[s]]++;
         h.key[at] = key_of(e);
-        h.xi[at] = xi[e];
+        h.spring[at] = at_entry(e);
       }
   return h;
 }
@@ -63,21 +71,22 @@ SavedHistory save_pair_history(const Particles& p, const NeighbourLists& l) {
   const std::size_t n = p.size();
   if (l.offset.empty() || l.offset.size() - 1 > n) return h;
   const std::size_t n_old = l.offset.size() - 1;
+  const auto at_entry = [&](std::uint32_t e) { return Spring{l.xi[e], l.roll[e]}; };
   h.start.assign(n + 1, 0);
   for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = l.offset[s]; e < l.offset[s + 1]; ++e)
-      if (l.xi[e] != Vec3::Zero()) ++h.start[std::min(p.id[s], p.id[l.partner[e]]) + 1];
+      if (at_entry(e).open()) ++h.start[std::min(p.id[s], p.id[l.partner[e]]) + 1];
   for (std::size_t g = 0; g < n; ++g) h.start[g + 1] += h.start[g];
   h.key.resize(h.start[n]);
-  h.xi.resize(h.start[n]);
+  h.spring.resize(h.start[n]);
   std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
   for (std::size_t s = 0; s < n_old; ++s)
     for (std::uint32_t e = l.offset[s]; e < l.offset[s + 1]; ++e)
-      if (l.xi[e] != Vec3::Zero()) {
+      if (at_entry(e).open()) {
         const std::uint32_t a = p.id[s], b = p.id[l.partner[e]];
         const std::uint32_t at = fill[std::min(a, b)]++;
         h.key[at] = std::max(a, b);
-        h.xi[at] = a < b ? l.xi[e] : Vec3(-l.xi[e]);
+        h.spring[at] = a < b ? at_entry(e) : at_entry(e).flipped();
       }
   return h;
 }
@@ -198,8 +207,8 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
              std::ptrdiff_t parallel_min, const std::vector<std::uint8_t>& remove) {
   // Keys before the slots move: partner ids and facets.
   const SavedHistory pair_h = save_pair_history(p, l);
-  const SavedHistory wall_h =
-      save_history(p, l.wall_offset, l.wall_xi, [&](std::uint32_t e) { return l.wall_facet[e]; });
+  const SavedHistory wall_h = save_history(p, l.wall_offset, l.wall_xi, l.wall_roll,
+                                           [&](std::uint32_t e) { return l.wall_facet[e]; });
   // The history is keyed by the ids before a removal.
   const std::vector<std::uint32_t> old_id =
       remove.empty() ? std::vector<std::uint32_t>{} : remove_grains(p, remove);
@@ -216,6 +225,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
   });
   fill_tight(l.partner, l.offset[n], 0u);
   fill_tight(l.xi, l.offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.roll, l.offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.force, l.offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.partner_torque, l.offset[n], Vec3(-0.0, -0.0, -0.0));
   fill_tight(l.touching, l.offset[n], Touch::no);
@@ -226,10 +236,12 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
         for_each_near(p, grid, cell_start, i, skin_m, [&](std::uint32_t j) {
           const std::uint32_t a = p.id[i], b = p.id[j];
           l.partner[e] = j;
-          l.xi[e] = a < b ? pair_h.find(was(a), was(b)) : Vec3(-pair_h.find(was(b), was(a)));
+          const Spring h = a < b ? pair_h.find(was(a), was(b)) : pair_h.find(was(b), was(a)).flipped();
+          l.xi[e] = h.xi;
+          l.roll[e] = h.roll;
           // An entry with history touched at the last force stage: if it
-          // does not touch at the next, its spring must be reset.
-          l.touching[e] = l.xi[e] != Vec3::Zero() ? Touch::yes : Touch::no;
+          // does not touch at the next, its springs must be reset.
+          l.touching[e] = h.open() ? Touch::yes : Touch::no;
           ++e;
         });
       },
@@ -258,6 +270,7 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
   });
   fill_tight(l.wall_facet, l.wall_offset[n], 0u);
   fill_tight(l.wall_xi, l.wall_offset[n], Vec3(Vec3::Zero()));
+  fill_tight(l.wall_roll, l.wall_offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.wall_force, l.wall_offset[n], Vec3(Vec3::Zero()));
   fill_tight(l.wall_point, l.wall_offset[n], Vec3(Vec3::Zero()));
   for_each_grain(
@@ -267,7 +280,9 @@ void rebuild(Particles& p, NeighbourLists& l, const CellGrid& grid, const Walls&
         for (std::size_t f = 0; f < nf; ++f)
           if (near_wall(i, f)) {
             l.wall_facet[e] = static_cast<std::uint32_t>(f);
-            l.wall_xi[e] = wall_h.find(was(p.id[i]), static_cast<std::uint32_t>(f));
+            const Spring h = wall_h.find(was(p.id[i]), static_cast<std::uint32_t>(f));
+            l.wall_xi[e] = h.xi;
+            l.wall_roll[e] = h.roll;
             ++e;
           }
       },

@@ -36,6 +36,9 @@ void validate(const ElementParams& e) {
   require(e.max_strain > 0.0 && e.max_strain <= 0.5, "element.max_strain", e.max_strain,
           "must be in (0, 0.5]");
   require_stresses(e.wave_pressures_Pa, "element.wave_pressures");
+  for (std::size_t k = 1; k < e.wave_pressures_Pa.size(); ++k)
+    require(e.wave_pressures_Pa[k] > e.wave_pressures_Pa[k - 1], "element.wave_pressures",
+            e.wave_pressures_Pa[k], "the pressures must increase (one sample is loaded through them)");
   require(e.wave_speed > 0.0 && e.wave_speed <= 0.05, "element.wave_speed", e.wave_speed,
           "must be in (0, 0.05] (the piston's speed over sqrt(p / rho_s): a small strain)");
   if (e.wave_laws.empty()) throw InputError("element.wave_laws: needs at least one contact law");

@@ -39,15 +39,45 @@ WaveFit power_law(const std::vector<std::array<double, 2>>& p_c) {
   return f;
 }
 
+double fabric_factor(const std::string& law, double coordination, double packing) {
+  if (law == "hertz") return std::cbrt(packing * coordination) / std::sqrt(packing);
+  return std::sqrt(coordination);
+}
+
 namespace {
 
-WaveRun one_wave(const dem::DemParams& q, double d_m, double rho, const ElementParams& e,
+// The sample at rest under `pressure_Pa` on every face: the first level
+// prepares it, each later one loads the same sample on (one fabric through
+// the series, as a resonant column test does; a sample made anew at each
+// pressure packs differently, and that, not the contacts' law, then sets
+// the speed's trend).
+Preparation load_to(Box& box, bool first, double pressure_Pa, const dem::DemParams& q,
+                    const ElementParams& e) {
+  if (first) return prepare(box, pressure_Pa, q, e);
+  Preparation out;
+  out.stress_Pa = pressure_Pa;
+  out.friction = q.friction;
+  Drives all;
+  for (auto& d : all) d = {Drive::stress, pressure_Pa};
+  const std::uint64_t start = box.engine().steps();
+  // The loading's cap at the lower stress of the step, as the oedometer's.
+  const double from_Pa = box.measure().mean_Pa();
+  const double cap =
+      strain_rate_at(e.inertial_number, box.d_m(), box.rho_kg_m3(), std::min(from_Pa, pressure_Pa));
+  out.converged = box.run(all, cap, e.max_time_s, box.every(100), [&](const BoxMeasure& m) {
+    return Box::at_rest(all, m, e.tolerance, q.settle_unbalanced);
+  });
+  out.steps = box.engine().steps() - start;
+  out.at_end = box.measure();
+  return out;
+}
+
+WaveRun one_wave(Box& box, bool fresh, const dem::DemParams& q, double rho, const ElementParams& e,
                  double pressure_Pa) {
   WaveRun w;
   w.law = q.contact;
   w.pressure_Pa = pressure_Pa;
-  Box box = test_box(q, d_m, rho, e);
-  w.prep = prepare(box, pressure_Pa, q, e);
+  w.prep = load_to(box, fresh, pressure_Pa, q, e);
   const BoxMeasure base = box.measure();
   w.length_m = base.length_m[0];
   w.piston_m_s = e.wave_speed * std::sqrt(pressure_Pa / rho);
@@ -108,10 +138,16 @@ WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const
   for (const std::string& law : e.wave_laws) {
     dem::DemParams q = p;
     q.contact = law;
-    std::vector<std::array<double, 2>> points;
-    for (const double pressure : e.wave_pressures_Pa) {
-      WaveRun w = one_wave(q, d_m, rho_kg_m3, e, pressure);
-      if (w.arrived) points.push_back({pressure, w.speed_m_s});
+    std::vector<std::array<double, 2>> points, fabric_points;
+    Box box = test_box(q, d_m, rho_kg_m3, e);
+    for (std::size_t k = 0; k < e.wave_pressures_Pa.size(); ++k) {
+      const double pressure = e.wave_pressures_Pa[k];
+      WaveRun w = one_wave(box, k == 0, q, rho_kg_m3, e, pressure);
+      if (w.arrived) {
+        points.push_back({pressure, w.speed_m_s});
+        const BoxMeasure& m = w.prep.at_end;
+        fabric_points.push_back({pressure, w.speed_m_s / fabric_factor(law, m.coordination, m.packing)});
+      }
       if (progress) {
         char line[200];
         std::snprintf(line, sizeof line, "wave: %s at %.4g Pa: packing %.4f, c = %.4g m/s (A = %.3g Pa)%s",
@@ -122,6 +158,9 @@ WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const
       out.runs.push_back(std::move(w));
     }
     WaveFit f = power_law(points);
+    const WaveFit at_fabric = power_law(fabric_points);
+    f.fabric_exponent = at_fabric.exponent;
+    f.fabric_exponent_se = at_fabric.exponent_se;
     f.law = law;
     out.fits.push_back(f);
   }

@@ -109,6 +109,11 @@ const std::vector<KeyInfo>& known_keys() {
       {"dem.wall_friction", "grain-wall Coulomb coefficient (default tan(material.wall_friction_angle))"},
       {"dem.rolling_friction",
        "rolling resistance mu_r, constant torque mu_r |F_n| r* against rolling (default 0: free rolling)"},
+      {"dem.rolling_model",
+       "cdt (default: a constant torque, as LIGGGHTS' cdt) | epsd (an elastic-plastic rolling spring "
+       "k_r = 2.25 k_n mu_r^2 r*^2 capped at mu_r |F_n| r*, with a dashpot: holds a heap at rest)"},
+      {"dem.rolling_damping",
+       "epsd: the rolling dashpot's ratio to critical damping eta_r (default 0.3, in [0, 1])"},
       {"dem.cohesion", "cohesion energy density k_c (Pa, default 0)"},
       {"dem.damping", "global viscous damping rate (1/s, default 0)"},
       {"dem.grains", "number of grains (default 2000)"},

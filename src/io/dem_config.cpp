@@ -28,6 +28,8 @@ dem::DemParams read_dem_params(const Config& c) {
   p.friction = read_double(raw, "dem.friction", c.material.mu());
   p.wall_friction = read_double(raw, "dem.wall_friction", c.material.mu_w());
   p.rolling_friction = read_double(raw, "dem.rolling_friction", p.rolling_friction);
+  p.rolling_model = read_word(raw, "dem.rolling_model", p.rolling_model);
+  p.rolling_damping = read_double(raw, "dem.rolling_damping", p.rolling_damping);
   p.damping_1_s = read_double(raw, "dem.damping", p.damping_1_s);
   p.grains = read_uint64(raw, "dem.grains", p.grains);
   const double r = 0.5 * c.material.grain_diameter_m;

@@ -171,6 +171,8 @@ nlohmann::json wave_summary(const element::WaveResult& r) {
     fits.push_back({{"law", f.law},
                     {"exponent", f.exponent},
                     {"exponent_se", f.exponent_se},
+                    {"fabric_exponent", f.fabric_exponent},
+                    {"fabric_exponent_se", f.fabric_exponent_se},
                     {"determined", f.determined}});
     if (!f.determined) reasons.push_back(f.law + ": the exponent needs arrivals at two or more pressures");
   }

@@ -138,6 +138,8 @@ std::vector<Row> rows() {
        "@:18"},
       {"dem", "restitution", dem, "--set dem.restitution=2", "dem.restitution = 2", "--set"},
       {"dem", "insert_word", dem + "insert = bucket\n", "", "dem.insert = bucket", "@:16"},
+      {"dem", "rolling_model", dem, "--set dem.rolling_model=spring", "dem.rolling_model = spring", "--set"},
+      {"dem", "rolling_damping", dem, "--set dem.rolling_damping=2", "dem.rolling_damping = 2", "--set"},
       {"dem", "discharge_no_outlet", dem, "--set dem.discharge_at=0.1", "dem.discharge_at = 0.1", "--set"},
       {"dem", "outlet_outside",
        dem.substr(0, dem.find("[material]")) +

@@ -132,6 +132,16 @@ TEST(Checkpoint, PolydisperseRainResumesToTheSameBits) {
   EXPECT_EQ(phases.size(), 3u);
 }
 
+TEST(Checkpoint, RollingSpringsResumeToTheSameBits) {
+  // The rain with epsd rolling resistance: each contact's rolling torque is
+  // history that the checkpoint must carry like the tangential spring.
+  DemParams p = rain_params();
+  p.rolling_friction = 0.3;
+  p.rolling_model = "epsd";
+  const auto phases = expect_resume_identical(p, 5000);
+  EXPECT_EQ(phases.size(), 3u);
+}
+
 TEST(Checkpoint, ResumeDuringDischargeIsBitIdentical) {
   // The lattice fill of the first test, then a 4 d outlet opened for 0.1 s
   // (from step 4400; the first grains leave near step 10,400): the one at

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "dem_fixtures.hpp"
 #include "silo/common/error.hpp"
@@ -286,7 +287,8 @@ std::vector<double> state_bytes(const Engine& e) {
   return out;
 }
 
-std::vector<double> run_column(int threads, double mu_roll = 0.0, bool scalar_pairs = false) {
+std::vector<double> run_column(int threads, double mu_roll = 0.0, bool scalar_pairs = false,
+                               const std::string& rolling_model = "cdt") {
   omp_set_num_threads(threads);
   // 150 grains in 6 layers of 5 x 5 with parallel_min = 1, so every loop runs
   // on the OpenMP team: within 1500 steps the lattice's random velocities
@@ -294,6 +296,7 @@ std::vector<double> run_column(int threads, double mu_roll = 0.0, bool scalar_pa
   geometry::SiloGeometry g{geometry::make_square(6 * 2 * kRadius), 0.045};
   DemParams p = column_params(150);
   p.rolling_friction = mu_roll;
+  p.rolling_model = rolling_model;
   SiloEngine built = make_silo_engine(g, 2 * kRadius, kDensity, p);
   EngineSetup s = built.engine.setup();
   s.parallel_min = 1;
@@ -332,6 +335,14 @@ TEST(Engine, DeterministicRunToRunAndAcrossThreadCounts) {
   EXPECT_EQ(std::memcmp(r1.data(), r2.data(), r1.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(r1.data(), r3.data(), r1.size() * sizeof(double)), 0);
   EXPECT_NE(std::memcmp(r1.data(), a.data(), a.size() * sizeof(double)), 0);
+  // The rolling spring's torque is history kept per entry (and carried over
+  // the rebuilds): bit-identical too, and not the constant torque's bits.
+  const auto s_1 = run_column(1, 0.2, false, "epsd");
+  const auto s_2 = run_column(2, 0.2, false, "epsd");
+  const auto s_3 = run_column(3, 0.2, false, "epsd");
+  EXPECT_EQ(std::memcmp(s_1.data(), s_2.data(), s_1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(s_1.data(), s_3.data(), s_1.size() * sizeof(double)), 0);
+  EXPECT_NE(std::memcmp(s_1.data(), r1.data(), r1.size() * sizeof(double)), 0);
 }
 
 // Two grains stacked on the floor, both nudged sideways slowly enough to stick:

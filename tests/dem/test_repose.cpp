@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "dem_fixtures.hpp"
 #include "silo/dem/filling.hpp"
@@ -57,16 +60,22 @@ TEST(Repose, FitRecoversTheSlopeOfAKnownSurface) {
 }
 
 // A sphere rolling without slip on the floor at v0, under gravity.
-double rolling_speed_after(double mu_r, double t_end) {
+EngineSetup rolling_setup(double mu_r, bool spring) {
   EngineSetup s = test::free_space(test::law("hooke", 0.5, 0.5), 0.5, 50);
   s.walls.floor = true;
   s.gravity = Vec3(0, 0, -gravity_m_s2);
   std::visit(
       [&](auto& l) {
-        l.grain.mu_roll = mu_r;
-        l.wall.mu_roll = mu_r;
+        l.grain.mu_roll = l.wall.mu_roll = mu_r;
+        l.grain.roll_spring = l.wall.roll_spring = spring;
+        l.grain.roll_damping = l.wall.roll_damping = 0.3;
       },
       s.law);
+  return s;
+}
+
+double rolling_speed_after(double mu_r, double t_end, bool spring = false) {
+  const EngineSetup s = rolling_setup(mu_r, spring);
   Particles p;
   const double v0 = 0.1;
   // Resting overlap m g / k_n, so that the grain starts in equilibrium.
@@ -90,6 +99,54 @@ TEST(Repose, RollingResistanceDeceleratesARollingSphereAsTheory) {
   // The torque stops the rolling and does not reverse it (the cap): after
   // 0.2 s (stopping time 0.14 s) the sphere is at rest.
   EXPECT_NEAR(rolling_speed_after(0.1, 0.2), 0.0, 1e-4);
+  // The rolling spring (epsd) winds up within a fraction of a degree and
+  // then rolls at its limit, the same torque: the same deceleration, and
+  // at rest once stopped (its wind-up's spring-back is a few um/s).
+  EXPECT_NEAR(rolling_speed_after(0.1, 0.05, true), 0.1 - a * 0.05, 0.01 * a * 0.05);
+  EXPECT_NEAR(rolling_speed_after(0.1, 0.2, true), 0.0, 1e-4);
+}
+
+// A sphere on a plane tilted by theta (gravity turned, mu = 0.5 so that it
+// cannot slide): rolling needs a torque m g sin(theta) r, which rolling
+// resistance holds while tan(theta) <= mu_r. At tan(theta) = mu_r / 2 the
+// rolling spring holds the sphere still; the constant torque (cdt), which
+// is zero at rest, lets it creep by w dt every step. Returns the distance
+// rolled between t = 0.1 s and 0.3 s, and the ledger's largest error
+// relative to the potential energy released.
+std::pair<double, double> creep_on_slope(bool spring, double tan_theta) {
+  EngineSetup s = rolling_setup(0.2, spring);
+  const double th = std::atan(tan_theta);
+  s.gravity = gravity_m_s2 * Vec3(std::sin(th), 0, -std::cos(th));
+  const double k_n = std::visit([](const auto& l) { return l.wall.k_n; }, s.law);
+  Particles p;
+  p.add(Vec3(0, 0, kRadius - test::grain_mass() * gravity_m_s2 * std::cos(th) / k_n), Vec3::Zero(), kRadius,
+        kDensity);
+  Engine e(s, std::move(p));
+  double x0 = 0.0, worst = 0.0;
+  while (e.time_s() < 0.3) {
+    e.step(true);
+    if (e.time_s() < 0.1) x0 = e.grains().pos[0].x();
+    const Energies en = e.energies();
+    worst = std::max(worst, std::abs(en.balance_error_J()));
+  }
+  const double released = test::grain_mass() * gravity_m_s2 * std::sin(th) * std::abs(e.grains().pos[0].x());
+  return {e.grains().pos[0].x() - x0, worst / std::max(released, 1e-30)};
+}
+
+TEST(Repose, TheRollingSpringHoldsASphereOnASlopeTheConstantTorqueLetsItCreep) {
+  const auto [held, held_err] = creep_on_slope(true, 0.1);
+  const auto [crept, crept_err] = creep_on_slope(false, 0.1);
+  std::printf("rolled in 0.2 s at tan(theta) = mu_r / 2: epsd %.3g m, cdt %.3g m\n", held, crept);
+  EXPECT_LT(std::abs(held), 1e-8);  // still: the wind-up settles by 0.1 s
+  EXPECT_GT(crept, 100.0 * std::abs(held));
+  // Above the limit both roll down: (m + I / r^2) a = m g (sin - mu_r cos).
+  const auto [rolled, rolled_err] = creep_on_slope(true, 0.4);
+  const double th = std::atan(0.4);
+  const double a = 5.0 / 7.0 * gravity_m_s2 * (std::sin(th) - 0.2 * std::cos(th));
+  const double t1 = 0.1, t2 = 0.3;
+  EXPECT_NEAR(rolled, 0.5 * a * (t2 * t2 - t1 * t1), 0.02 * 0.5 * a * (t2 * t2 - t1 * t1));
+  // The spring's energy is booked: the ledger closes to 1 % of the energy released.
+  EXPECT_LT(rolled_err, 0.01);
 }
 
 DemParams heap_params(double mu, double mu_roll) {

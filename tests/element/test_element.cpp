@@ -149,6 +149,10 @@ TEST(ElementWave, PowerLawFitRecoversTheExponent) {
   const WaveFit g = power_law({{{1e4, 100.0}, {4e4, 110.0}, {1.6e5, 100.0}}});
   EXPECT_NEAR(g.exponent, 0.0, 1e-12);  // symmetric scatter about a flat line
   EXPECT_GT(g.exponent_se, 0.0);
+  // The effective medium's fabric factor: sqrt(z) for linear contacts,
+  // (phi z)^(1/3) / sqrt(phi) for Hertz.
+  EXPECT_DOUBLE_EQ(fabric_factor("hooke", 4.0, 0.6), 2.0);
+  EXPECT_DOUBLE_EQ(fabric_factor("hertz", 6.0, 0.6), std::cbrt(3.6) / std::sqrt(0.6));
   EXPECT_FALSE(power_law({{{1e4, 1.0}}}).determined);
   EXPECT_FALSE(power_law({{{1e4, 1.0}, {1e4, 2.0}}}).determined);
 }

@@ -49,15 +49,17 @@ LawFactors law_factors(const LawInputs& in);
 
 // Constants of one pair class (or, polydisperse, of one pair).
 struct PairConstants {
-  double r_eff_m = 0.0;     // r*
-  double m_eff_kg = 0.0;    // m*
-  double mu = 0.0;          // Coulomb friction coefficient of this pair class
-  double k_n = 0.0;         // Hooke: N/m.   Hertz: coefficient of sqrt(delta), N/m^1.5
-  double gamma_n = 0.0;     // Hooke: kg/s.  Hertz: coefficient of delta^(1/4), kg/(s m^0.25)
-  double k_t = 0.0;         // Hooke: N/m.   Hertz: coefficient of sqrt(delta)
-  double gamma_t = 0.0;     // Hooke: kg/s.  Hertz: coefficient of delta^(1/4)
-  double k_cohesion = 0.0;  // cohesive force per overlap, N/m: 2 pi r* k_c
-  double mu_roll = 0.0;     // rolling friction coefficient mu_r (0: spheres roll freely)
+  double r_eff_m = 0.0;       // r*
+  double m_eff_kg = 0.0;      // m*
+  double mu = 0.0;            // Coulomb friction coefficient of this pair class
+  double k_n = 0.0;           // Hooke: N/m.   Hertz: coefficient of sqrt(delta), N/m^1.5
+  double gamma_n = 0.0;       // Hooke: kg/s.  Hertz: coefficient of delta^(1/4), kg/(s m^0.25)
+  double k_t = 0.0;           // Hooke: N/m.   Hertz: coefficient of sqrt(delta)
+  double gamma_t = 0.0;       // Hooke: kg/s.  Hertz: coefficient of delta^(1/4)
+  double k_cohesion = 0.0;    // cohesive force per overlap, N/m: 2 pi r* k_c
+  double mu_roll = 0.0;       // rolling friction coefficient mu_r (0: spheres roll freely)
+  bool roll_spring = false;   // mu_r as an elastic-plastic spring (epsd), not a constant torque (cdt)
+  double roll_damping = 0.0;  // epsd: the rolling dashpot's ratio to critical, eta_r
 };
 
 // Stiffness and damping at a given overlap, returned by a law's normal slot,

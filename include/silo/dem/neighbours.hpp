@@ -55,6 +55,7 @@ struct NeighbourLists {
   std::vector<std::uint32_t> offset;
   std::vector<std::uint32_t> partner;  // slot j
   std::vector<Vec3> xi;                // tangential history, m, from the row grain to the partner
+  std::vector<Vec3> roll;              // epsd's rolling torque on the row grain, N m (cdt: 0)
   // Per-entry result of the last force stage (pair pass -> gather pass).
   // An entry that does not touch holds force +0 and partner torque -0 (the
   // gather adds them without a test: no change to any double).
@@ -67,6 +68,7 @@ struct NeighbourLists {
   std::vector<std::uint32_t> wall_offset;
   std::vector<std::uint32_t> wall_facet;
   std::vector<Vec3> wall_xi;       // m
+  std::vector<Vec3> wall_roll;     // N m, as roll
   std::vector<Vec3> wall_force;    // force of the facet on the grain at the last step, N
   std::vector<Vec3> wall_point;    // its contact point, m
   std::vector<Vec3> pos_at_build;  // m
@@ -77,8 +79,9 @@ struct NeighbourLists {
 template <class L, class F>
 requires std::same_as<std::remove_const_t<L>, NeighbourLists>
 void for_each_array(L& l, F&& f) {
-  f(l.offset), f(l.partner), f(l.xi), f(l.force), f(l.partner_torque), f(l.touching), f(l.rev_offset);
-  f(l.rev_entry), f(l.wall_offset), f(l.wall_facet), f(l.wall_xi), f(l.wall_force), f(l.wall_point);
+  f(l.offset), f(l.partner), f(l.xi), f(l.roll), f(l.force), f(l.partner_torque), f(l.touching);
+  f(l.rev_offset), f(l.rev_entry), f(l.wall_offset), f(l.wall_facet), f(l.wall_xi), f(l.wall_roll);
+  f(l.wall_force), f(l.wall_point);
   f(l.pos_at_build);
 }
 

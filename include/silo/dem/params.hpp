@@ -23,12 +23,14 @@ inline constexpr double kDefaultStepsPerContact = 25.0;
 inline constexpr double kMinStepsPerContact = 15.0;
 
 struct DemParams {
-  std::string contact = "hooke";  // keyword of contact_laws()
-  LawInputs law;                  // E (Pa), nu, e, v_c (m/s), cohesion (Pa)
-  double friction = 0.5;          // grain-grain Coulomb coefficient
-  double wall_friction = 0.5;     // grain-wall
-  double rolling_friction = 0.0;  // rolling resistance mu_r (contact_law.hpp), grain-grain and grain-wall
-  double damping_1_s = 0.0;       // global viscous damping rate c (1/s)
+  std::string contact = "hooke";      // keyword of contact_laws()
+  LawInputs law;                      // E (Pa), nu, e, v_c (m/s), cohesion (Pa)
+  double friction = 0.5;              // grain-grain Coulomb coefficient
+  double wall_friction = 0.5;         // grain-wall
+  double rolling_friction = 0.0;      // rolling resistance mu_r (contact_law.hpp), grain-grain and grain-wall
+  std::string rolling_model = "cdt";  // "cdt": constant torque; "epsd": elastic-plastic spring-dashpot
+  double rolling_damping = 0.3;       // epsd's eta_r (Ai et al. 2011 recommend 0.3)
+  double damping_1_s = 0.0;           // global viscous damping rate c (1/s)
   std::uint64_t grains = 2000;
   // Grain sizes (dem.r_min/r_max or dem.radii, common/radii.hpp); unset
   // (r_max_m = 0, no list): one size, half the material's grain diameter.

@@ -147,11 +147,19 @@ struct WaveRun {
 };
 
 // Per law: the speed against p fitted as c ~ p^n (least squares in logs).
+// `fabric_exponent`: the same fit of c / F(z, phi), the effective medium's
+// own dependence on the coordination z and packing phi (F = sqrt(z) for
+// linear contacts, (phi z)^(1/3) / sqrt(phi) for Hertz: Walton 1987, Makse
+// et al. 2004), i.e. the exponent at a fixed fabric, which is what the
+// medium's p^0 and p^(1/6) predict.
 struct WaveFit {
   std::string law;
   double exponent = 0.0, exponent_se = 0.0;  // se: 0 with two pressures
-  bool determined = false;                   // two or more arrivals at distinct p
+  double fabric_exponent = 0.0, fabric_exponent_se = 0.0;
+  bool determined = false;  // two or more arrivals at distinct p
 };
+// F(z, phi) above, for a dem.contact keyword.
+double fabric_factor(const std::string& law, double coordination, double packing);
 
 struct WaveResult {
   std::vector<WaveRun> runs;
