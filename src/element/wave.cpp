@@ -135,14 +135,20 @@ WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const
                     const ProgressFn& progress) {
   validate(e);
   WaveResult out;
+  // The effective medium is a theory of well-connected packings: its
+  // exponents fail near the isostatic coordination of a loose frictional
+  // sample (docs/elements.md), so the wave's sample is made dense unless
+  // element.prep_friction says otherwise.
+  ElementParams dense = e;
+  if (!dense.prep_friction) dense.prep_friction = 0.0;
   for (const std::string& law : e.wave_laws) {
     dem::DemParams q = p;
     q.contact = law;
     std::vector<std::array<double, 2>> points, fabric_points;
-    Box box = test_box(q, d_m, rho_kg_m3, e);
+    Box box = test_box(q, d_m, rho_kg_m3, dense);
     for (std::size_t k = 0; k < e.wave_pressures_Pa.size(); ++k) {
       const double pressure = e.wave_pressures_Pa[k];
-      WaveRun w = one_wave(box, k == 0, q, rho_kg_m3, e, pressure);
+      WaveRun w = one_wave(box, k == 0, q, rho_kg_m3, dense, pressure);
       if (w.arrived) {
         points.push_back({pressure, w.speed_m_s});
         const BoxMeasure& m = w.prep.at_end;

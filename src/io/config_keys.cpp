@@ -179,7 +179,8 @@ const std::vector<KeyInfo>& known_keys() {
       {"element.prep_inertial_number",
        "the same for the isotropic compression that makes the sample (default 5e-3)"},
       {"element.prep_friction",
-       "grain friction while the sample is compressed: lower gives a denser sample (default dem.friction)"},
+       "grain friction while the sample is compressed: lower gives a denser sample (default dem.friction; 0, "
+       "dense, for the wave test)"},
       {"element.stresses",
        "oedometer: vertical stresses to load to, then unload through (Pa, default 1e4, 2e4, 4e4)"},
       {"element.confining", "triaxial: confining stresses, one sample each (Pa, default 1e4, 2e4)"},

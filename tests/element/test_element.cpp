@@ -157,11 +157,12 @@ TEST(ElementWave, PowerLawFitRecoversTheExponent) {
   EXPECT_FALSE(power_law({{{1e4, 1.0}, {1e4, 2.0}}}).determined);
 }
 
-// A small sample (600 grains, about 8 across): a front is found at every
-// pressure, it is faster than the piston by orders, and the Hertz contacts'
-// speed grows with p markedly more than the linear ones' (effective medium:
-// p^(1/6) against p^0; a box this small is far from either, so the orders,
-// not the values, are asserted).
+// A small dense sample (600 grains, about 8 across, prepared frictionless
+// as the wave test's default): a front is found at every pressure, it is
+// faster than the piston by orders, and the speed follows the effective
+// medium: p^(1/6) with Hertz contacts, p^0 with linear ones (measured 0.166
+// and 0.017; the 0.05 allowed covers a box this small; prepared loose, at
+// the test's friction, its linear exponent is 0.096).
 TEST(ElementWave, HertzContactsStiffenWithPressureAndLinearOnesHardly) {
   ElementParams e = small(600);
   e.wave_pressures_Pa = {1e4, 1.6e5};
@@ -178,8 +179,8 @@ TEST(ElementWave, HertzContactsStiffenWithPressureAndLinearOnesHardly) {
   EXPECT_EQ(r.fits[1].law, "hertz");
   std::printf("wave exponents: hooke %.3f, hertz %.3f\n", r.fits[0].exponent, r.fits[1].exponent);
   EXPECT_GT(r.fits[1].exponent, r.fits[0].exponent + 0.05);
-  EXPECT_GT(r.fits[1].exponent, 0.05);
-  EXPECT_LT(std::abs(r.fits[0].exponent), 0.15);
+  EXPECT_NEAR(r.fits[1].exponent, 1.0 / 6.0, 0.05);
+  EXPECT_NEAR(r.fits[0].exponent, 0.0, 0.05);
 }
 
 TEST(ElementParams, BadValuesAreRefusedNamingTheKey) {
