@@ -6,11 +6,14 @@
 # again, so a stopped study continues where it stopped.
 #   tools/repose_study.sh table [GRAINS]   mu 0.3/0.5/0.7 x mu_r 0.1/0.3/0.5, seeds 1-3 (GRAINS default 5000)
 #   tools/repose_study.sh size             mu 0.5, mu_r 0.3: 1,000, 5,000 (seeds 1-3) and 20,000 grains (seed 1)
+# Runs two at a time on one thread each; THREADS=2 PARALLEL=1 gives a run
+# both cores (the same bytes: the DEM does not depend on its thread count).
 # Results: RESULTS (default out/repose_study.tsv), one line a run:
 #   grains mu mu_r seed angle_deg r2 rings settled wall_s
 # then the summary: the mean and sample standard deviation over the seeds
 # whose heap settled (one that did not is counted, never averaged in).
-# The box side grows as grains^(1/3) from 0.36 m at 5,000, the pour lasts
+# The box side and the inlet's height grow as grains^(1/3) from 0.36 m and
+# 0.1 m at 5,000, the pour lasts
 # grains / 1,500 s, and the stop test starts 0.5 s after it ends.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -36,14 +39,17 @@ esac
 one() {  # grains mu mu_r seed: appends one line to $results
   local n=$1 mu=$2 mur=$3 seed=$4
   grep -q "^$n $mu $mur $seed " "$results" && return 0
-  local side settle maxt dir
+  local side inlet settle maxt dir
   side=$(/usr/bin/python3 -c "print(round(0.36 * ($n / 5000) ** (1 / 3), 4))")
+  # the inlet rises with the heap (apex 0.07 m at 5,000 grains) so that the
+  # pour never buries it
+  inlet=$(/usr/bin/python3 -c "print(round(0.1 * ($n / 5000) ** (1 / 3), 4))")
   settle=$(/usr/bin/python3 -c "print(round($n / 1500 + 0.5, 3))")
   maxt=$(/usr/bin/python3 -c "print(round($n / 1500 + 4, 3))")
   dir=$(mktemp -d)
   local t0=$SECONDS
-  "$silo" dem --config "$root/configs/dem_heap_5k.ini" --threads 1 --seed "$seed" -q --out "$dir" \
-    --set dem.grains="$n" --set silo.side="$side" --set dem.friction="$mu" --set dem.rolling_friction="$mur" \
+  "$silo" dem --config "$root/configs/dem_heap_5k.ini" --threads "$threads" --seed "$seed" -q --out "$dir" \
+    --set dem.grains="$n" --set silo.side="$side" --set dem.insert_height="$inlet" --set dem.friction="$mu" --set dem.rolling_friction="$mur" \
     --set dem.settle_time="$settle" --set dem.max_time="$maxt" > /dev/null 2>&1 || true
   local wall=$((SECONDS - t0))
   /usr/bin/python3 - "$dir/dem_summary.json" "$n $mu $mur $seed" "$wall" >> "$results" <<'PY'
@@ -60,8 +66,9 @@ PY
   rm -rf "$dir"
 }
 export -f one
-export silo results root
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c 'one $0 $1 $2 $3'
+threads=${THREADS:-1}
+export silo results root threads
+printf '%s\n' "${jobs[@]}" | xargs -P "${PARALLEL:-2}" -L 1 bash -c 'one $0 $1 $2 $3'
 
 /usr/bin/python3 - "$results" <<'PY'
 import collections, math, sys
