@@ -22,6 +22,7 @@ struct ContactForceT {
   V3T<S> force;         // total force on the grain, N
   V3T<S> f_tangential;  // its tangential part, N (for the torque)
   S f_normal{};         // signed normal force, N (> 0 repulsive; not clipped)
+  S f_elastic{};        // its elastic part F_el(delta), N (the rolling spring's stiffness)
   S e_elastic{};        // normal + tangential spring energy after the step, J
   S d_normal{};         // energy dissipated by the normal dashpot this step, J
   S d_tangential{};     // by tangential damping and Coulomb sliding this step, J
@@ -67,6 +68,7 @@ template <class Law, class S>
   const S e_t_before = 0.5 * c.k_t * squared_norm(xi);
   ContactForceT<S> out;
   out.f_normal = c.f_elastic - c.gamma_n * v_n - p.k_cohesion * delta;
+  out.f_elastic = c.f_elastic;
   out.f_tangential = cundall_strack(c.k_t, c.gamma_t, p.mu, out.f_normal, v_t, n, dt, xi);
   out.force = out.f_normal * n + out.f_tangential;
   const S e_t_after = 0.5 * c.k_t * squared_norm(xi);
@@ -163,21 +165,22 @@ struct RollTorque {
   V3 torque;
   double dissipated_J = 0.0, elastic_J = 0.0;
 };
-template <class Law>
-[[gnu::always_inline]] inline RollTorque roll_torque(const PairConstants& pc, double delta, double f_normal,
-                                                     const V3& w, const V3& n, double dt,
-                                                     double inv_inertia_sum, Vec3& m_roll) {
+// `cf`: the contact's force this step (F_n, and F_el / delta as k_n).
+[[gnu::always_inline]] inline RollTorque roll_torque(const PairConstants& pc, double delta,
+                                                     const ContactForceT<double>& cf, const V3& w,
+                                                     const V3& n, double dt, double inv_inertia_sum,
+                                                     Vec3& m_roll) {
   RollTorque r;
   if (!pc.roll_spring) {
-    r.torque = rolling_torque(pc.mu_roll, f_normal, pc.r_eff_m, w, n, dt, inv_inertia_sum);
+    r.torque = rolling_torque(pc.mu_roll, cf.f_normal, pc.r_eff_m, w, n, dt, inv_inertia_sum);
     r.dissipated_J = -dot(r.torque, w) * dt;
     return r;
   }
-  const double k_n = Law::at(pc, delta).f_elastic / delta;
+  const double k_n = cf.f_elastic / delta;
   V3 m = v3(m_roll);
   double e_before = 0.0;
-  r.torque = rolling_spring(pc.mu_roll, pc.roll_damping, f_normal, k_n, pc.r_eff_m, w, n, dt, inv_inertia_sum,
-                            m, e_before, r.elastic_J);
+  r.torque = rolling_spring(pc.mu_roll, pc.roll_damping, cf.f_normal, k_n, pc.r_eff_m, w, n, dt,
+                            inv_inertia_sum, m, e_before, r.elastic_J);
   store(m_roll, m);
   r.dissipated_J = -dot(r.torque, w) * dt - (r.elastic_J - e_before);
   return r;

@@ -86,7 +86,8 @@ EngineSetup make_engine_setup(double d_m, double rho_kg_m3, const DemParams& p, 
   wall.m_eff_kg = m;
   wall.mu = p.wall_friction;
   grain.mu_roll = wall.mu_roll = p.rolling_friction;
-  grain.roll_spring = wall.roll_spring = p.rolling_model == "epsd";
+  grain.roll_spring = wall.roll_spring =
+      from_word(kRollingModels, p.rolling_model, "dem.rolling_model", "rolling model");
   grain.roll_damping = wall.roll_damping = p.rolling_damping;
   EngineSetup s;
   s.law = make_contact_law(p.contact, p.law, grain, wall);

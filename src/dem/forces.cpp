@@ -186,8 +186,8 @@ void Engine::pair_pass(const Law& law) {
             if constexpr (Rolling) {
               if (pc.mu_roll > 0.0) {
                 const V3 w = wi - wj;
-                const RollTorque r = roll_torque<Law>(pc, kin.delta, cf.f_normal, w, nrm, dt,
-                                                      inv_inertia[i] + inv_inertia[j], roll_e[e]);
+                const RollTorque r =
+                    roll_torque(pc, kin.delta, cf, w, nrm, dt, inv_inertia[i] + inv_inertia[j], roll_e[e]);
                 t += r.torque;
                 pt -= r.torque;
                 d_t += r.dissipated_J;
@@ -290,8 +290,7 @@ auto Engine::gather_body(const Law& law, double kick_h) {
       diss_t[i] += cf.d_tangential;
       if constexpr (Rolling) {
         if (pc.mu_roll > 0.0) {
-          const RollTorque r =
-              roll_torque<Law>(pc, delta, cf.f_normal, wi, nrm, dt, inv_inertia[i], wall_roll[e]);
+          const RollTorque r = roll_torque(pc, delta, cf, wi, nrm, dt, inv_inertia[i], wall_roll[e]);
           t += r.torque;
           diss_t[i] += r.dissipated_J;
           if constexpr (Record) rec_.elastic_J[i] += r.elastic_J;

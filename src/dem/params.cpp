@@ -33,8 +33,9 @@ void validate(const DemParams& p) {
   require(p.friction >= 0, "dem.friction", p.friction, "must be >= 0");
   require(p.wall_friction >= 0, "dem.wall_friction", p.wall_friction, "must be >= 0");
   require(p.rolling_friction >= 0, "dem.rolling_friction", p.rolling_friction, "must be >= 0");
-  if (p.rolling_model != "cdt" && p.rolling_model != "epsd")
-    throw InputError("dem.rolling_model = " + p.rolling_model + ": must be cdt or epsd");
+  if (!find_word(kRollingModels, p.rolling_model))
+    throw InputError("dem.rolling_model = " + p.rolling_model + ": must be one of " +
+                     word_list(kRollingModels));
   require(p.rolling_damping >= 0 && p.rolling_damping <= 1, "dem.rolling_damping", p.rolling_damping,
           "must be in [0, 1] (the rolling dashpot's ratio to critical)");
   require(p.damping_1_s >= 0, "dem.damping", p.damping_1_s, "must be >= 0 (1/s)");

@@ -172,28 +172,30 @@ bool Box::at_rest(const Drives& drives, const BoxMeasure& m, double tolerance, d
   return m.unbalanced < unbalanced;
 }
 
+bool rest_isotropic(Box& box, double stress_Pa, double cap_1_s, const ElementParams& e, double unbalanced) {
+  Drives all;
+  for (auto& d : all) d = {Drive::stress, stress_Pa};
+  return box.run(all, cap_1_s, e.max_time_s, box.every(100),
+                 [&](const BoxMeasure& m) { return Box::at_rest(all, m, e.tolerance, unbalanced); });
+}
+
 Preparation prepare(Box& box, double stress_Pa, const dem::DemParams& p, const ElementParams& e) {
   const double mu_prep = e.prep_friction.value_or(p.friction), mu_test = p.friction;
   const double unbalanced = p.settle_unbalanced;
   Preparation out;
   out.stress_Pa = stress_Pa;
   out.friction = mu_prep;
-  Drives all;
-  for (auto& d : all) d = {Drive::stress, stress_Pa};
   const double cap = strain_rate_at(e.prep_inertial_number, box.d_m(), box.rho_kg_m3(), stress_Pa);
   const std::uint64_t start = box.engine().steps();
   box.set_gain(kPreparationGain);
-  out.converged = box.run(all, cap, e.max_time_s, box.every(100),
-                          [&](const BoxMeasure& m) { return Box::at_rest(all, m, e.tolerance, unbalanced); });
+  out.converged = rest_isotropic(box, stress_Pa, cap, e, unbalanced);
   box.engine().set_friction(mu_test, 0.0);
   box.set_gain(kLoadingGain);
   if (mu_test != mu_prep && out.converged) {
     // At the test's friction the contacts' springs are capped anew: let the
     // sample come to rest again under the same stress, at the loading cap.
     const double slow = strain_rate_at(e.inertial_number, box.d_m(), box.rho_kg_m3(), stress_Pa);
-    out.converged = box.run(all, slow, e.max_time_s, box.every(100), [&](const BoxMeasure& m) {
-      return Box::at_rest(all, m, e.tolerance, unbalanced);
-    });
+    out.converged = rest_isotropic(box, stress_Pa, slow, e, unbalanced);
   }
   out.steps = box.engine().steps() - start;
   out.at_end = box.measure();

@@ -89,6 +89,11 @@ inline Box test_box(const dem::DemParams& p, double d_m, double rho_kg_m3, const
   return Box(p, d_m, rho_kg_m3, e.grains, e.prep_friction.value_or(p.friction));
 }
 
+// Every face's servo to `stress_Pa`, at the strain-rate cap `cap_1_s`,
+// until the sample is at rest (Box::at_rest at element.tolerance and
+// `unbalanced`); false on element.max_time.
+bool rest_isotropic(Box& box, double stress_Pa, double cap_1_s, const ElementParams& e, double unbalanced);
+
 // The isotropic compression of a test_box to `stress_Pa` at the
 // preparation's rate cap, then at rest (dem.settle_unbalanced); the
 // friction then switched to dem.friction.

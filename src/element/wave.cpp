@@ -1,6 +1,7 @@
-// The wave test: per contact law and confining stress a sample prepared
-// isotropically, then a P-wave sent along x by a piston (the x- face moving
-// in at a constant small speed u, every other face held). The incident
+// The wave test: per contact law one sample, prepared isotropically at the
+// first pressure and loaded through the others; at each, a P-wave sent
+// along x by a piston (the x- face moving in at a constant small speed u,
+// every other face held). The incident
 // stress step is A = Z u (Z = rho_b c); at the rigid x+ face the front
 // rises to between A and 2A (2A without attenuation). The speed is the
 // box's length over the time between each face's stress reaching A/2: the
@@ -57,16 +58,12 @@ Preparation load_to(Box& box, bool first, double pressure_Pa, const dem::DemPara
   Preparation out;
   out.stress_Pa = pressure_Pa;
   out.friction = q.friction;
-  Drives all;
-  for (auto& d : all) d = {Drive::stress, pressure_Pa};
   const std::uint64_t start = box.engine().steps();
   // The loading's cap at the lower stress of the step, as the oedometer's.
   const double from_Pa = box.measure().mean_Pa();
   const double cap =
       strain_rate_at(e.inertial_number, box.d_m(), box.rho_kg_m3(), std::min(from_Pa, pressure_Pa));
-  out.converged = box.run(all, cap, e.max_time_s, box.every(100), [&](const BoxMeasure& m) {
-    return Box::at_rest(all, m, e.tolerance, q.settle_unbalanced);
-  });
+  out.converged = rest_isotropic(box, pressure_Pa, cap, e, q.settle_unbalanced);
   out.steps = box.engine().steps() - start;
   out.at_end = box.measure();
   return out;

@@ -138,9 +138,8 @@ nlohmann::json oedometer_summary(const element::OedometerResult& r, double confi
 
 std::string wave_csv(const element::WaveResult& r) {
   std::ostringstream o;
-  o << "law,pressure_Pa,packing,coordination,overlap_over_d,length_m,piston_m_s,step_Pa,t_depart_s,t_arrive_"
-       "s,"
-       "speed_m_s,strain_amplitude,arrived\n";
+  o << "law,pressure_Pa,packing,coordination,overlap_over_d,length_m,piston_m_s,step_Pa,"
+       "t_depart_s,t_arrive_s,speed_m_s,strain_amplitude,arrived\n";
   for (const auto& w : r.runs) {
     const auto& m = w.prep.at_end;
     o << w.law << ',' << number(w.pressure_Pa) << ',' << number(m.packing) << ',' << number(m.coordination)

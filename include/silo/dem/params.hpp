@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "silo/common/keywords.hpp"
 #include "silo/common/radii.hpp"
 #include "silo/common/vec.hpp"
 #include "silo/dem/contact_law.hpp"
@@ -21,6 +22,10 @@ namespace silo::dem {
 // restitution and the overlaps are no longer resolved.
 inline constexpr double kDefaultStepsPerContact = 25.0;
 inline constexpr double kMinStepsPerContact = 15.0;
+
+// dem.rolling_model: the word, and whether mu_r acts as a spring
+// (PairConstants::roll_spring).
+inline constexpr Keyword<bool> kRollingModels[] = {{"cdt", false}, {"epsd", true}};
 
 struct DemParams {
   std::string contact = "hooke";      // keyword of contact_laws()
