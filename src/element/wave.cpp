@@ -160,6 +160,7 @@ WaveResult run_wave(const dem::DemParams& p, double d_m, double rho_kg_m3, const
       }
       out.runs.push_back(std::move(w));
     }
+    out.steps += box.engine().steps();
     WaveFit f = power_law(points);
     const WaveFit at_fabric = power_law(fabric_points);
     f.fabric_exponent = at_fabric.exponent;

@@ -169,6 +169,7 @@ TEST(ElementWave, HertzContactsStiffenWithPressureAndLinearOnesHardly) {
   const WaveResult r = run_wave(grains(0.5), kD, kRho, e);
   ASSERT_EQ(r.runs.size(), 4u);
   ASSERT_EQ(r.fits.size(), 2u);
+  EXPECT_GT(r.steps, 0u);  // the summary's step count: both laws' boxes
   for (const WaveRun& w : r.runs) {
     EXPECT_TRUE(w.prep.converged) << w.law << " " << w.pressure_Pa;
     ASSERT_TRUE(w.arrived) << w.law << " " << w.pressure_Pa;
